@@ -1,0 +1,55 @@
+"""Shorten a step so that no tree edge can break (SPEC §4.3, "connectivity is never lost").
+
+Each end of an edge keeps its new position within ``safe_link = comm_range - speed - margin``
+of the other end's *current* position; since the other end moves at most ``speed``, the
+edge stays shorter than ``comm_range``. An edge already longer than that (stretched by a
+push or by noise) may only shrink: the end must come nearer the other end's current position
+by ``2 speed² / d``, which covers the worst case of both ends stepping sideways. Standing
+still is always allowed.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+
+from controllers.readings import Vec
+
+
+def limit_step(step: Vec, keep: Iterable[Vec], max_dist: float, speed: float) -> Vec:
+    """The longest part of ``step`` that keeps every edge; if that is nothing and an edge is
+    stretched (a push, noise), a step back toward the farthest neighbour that keeps them all."""
+    keep = list(keep)
+    out = _shorten(step, keep, max_dist, speed)
+    if out != (0.0, 0.0) or not keep:
+        return out
+    qx, qy = max(keep, key=lambda q: q[0] * q[0] + q[1] * q[1])
+    d = math.hypot(qx, qy)
+    if d <= max_dist:
+        return out
+    back = (qx / d * speed, qy / d * speed)
+    return _shorten(back, keep, max_dist, speed)
+
+
+def _shorten(step: Vec, keep: list[Vec], max_dist: float, speed: float) -> Vec:
+    sx, sy = step
+    ss = sx * sx + sy * sy
+    if ss == 0.0:
+        return step
+    lo, hi = 0.0, 1.0
+    for qx, qy in keep:
+        qs = qx * sx + qy * sy
+        qq = qx * qx + qy * qy
+        c = max_dist
+        if qq > max_dist * max_dist:
+            d = math.sqrt(qq)
+            c = d - 2 * speed * speed / d
+        disc = qs * qs - ss * (qq - c * c)
+        if disc < 0:
+            return (0.0, 0.0)
+        root = math.sqrt(disc)
+        lo = max(lo, (qs - root) / ss)
+        hi = min(hi, (qs + root) / ss)
+        if lo > hi:
+            return (0.0, 0.0)
+    return (sx * hi, sy * hi)

@@ -1,0 +1,38 @@
+"""The one fixed-size record a robot broadcasts each round."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+Key = tuple[float, int]  # (value, serial number): the total order robots sort by
+
+NONE = -1  # "no robot" in serial-number fields
+
+# Topological operations (SPEC §4.2), carried in a request.
+INSERT, DELETE, NAV_MIN, NAV_MAX = 1, 2, 3, 4
+SIBLING_OPS = (INSERT, NAV_MAX)  # new parent is a child of my parent
+ANCESTOR_OPS = (DELETE, NAV_MIN)  # new parent is my grandparent
+
+
+@dataclass(frozen=True, slots=True)
+class Message:
+    sn: int
+    key: Key
+    # election and primary tree
+    root: Key  # the minimum this robot believes in
+    dist: int  # hops to that minimum along the primary tree
+    parent: int  # primary parent, NONE at the root
+    complete: bool  # echo: my subtree is built and agrees on the root
+    go: bool  # the root has declared the tree complete
+    # feedback tree
+    sub_max: Key  # largest key in my primary subtree
+    gmax: Key  # the global maximum, flooded down from the root
+    on_path: bool
+    # handshake
+    requesting: bool  # my parent may change soon: do not build on it
+    request_to: int = NONE
+    request_op: int = 0
+    request_id: int = 0
+    accept_to: int = NONE
+    accept_id: int = 0
+    far_wish: int = NONE  # partner I want but cannot see: my parent should go nearer it

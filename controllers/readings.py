@@ -1,0 +1,53 @@
+"""What one robot's sensors return, in its own frame. Nothing here is global."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+Vec = tuple[float, float]
+
+
+@dataclass(frozen=True, slots=True)
+class Segment:
+    """A piece of static obstacle boundary, relative to the robot."""
+
+    a: Vec
+    b: Vec
+
+
+@dataclass(frozen=True, slots=True)
+class Readings:
+    # comm neighbours: serial number -> relative position (the paper's "relative direction")
+    neighbours: dict[int, Vec]
+    # every robot disc within sense_range: (k, 2) relative centres
+    discs: np.ndarray = field(default_factory=lambda: np.empty((0, 2)))
+    # static obstacle boundary within sense_range
+    walls: tuple[Segment, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class RobotParams:
+    """What a robot knows about itself and its hardware; identical on every robot."""
+
+    radius: float = 0.5
+    speed: float = 1.0
+    comm_range: float = 25.0
+    sense_range: float = 5.0
+    clearance: float = 0.1  # wanted surface gap to other discs
+    settle_rounds: int = 3  # election: rounds of no change before a subtree reports complete
+    handshake_timeout: int = 8  # rounds a request waits for an acceptance
+    neighbour_timeout: int = 30  # rounds of silence after which a neighbour is gone
+    link_margin: float = 0.5  # safety kept inside comm_range on tree edges
+    standoff_extra: float = 0.4  # branch robots stop this far beyond touching their parent
+
+    @property
+    def safe_link(self) -> float:
+        """Longest tree edge a robot steps to, leaving room for the other end's step."""
+        return self.comm_range - self.speed - self.link_margin
+
+    @property
+    def switch_range(self) -> float:
+        """Longest distance at which a new parent is taken: the link guard holds it from there."""
+        return self.safe_link

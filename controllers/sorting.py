@@ -1,0 +1,354 @@
+"""Zhou et al.'s topological sorting, as it runs on one robot (SPEC §4).
+
+The controller is built from its own serial number, value and parameters, and is called
+with only its inbox and its own sensor readings. Everything else it knows, it was told.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from controllers.messages import (
+    ANCESTOR_OPS,
+    DELETE,
+    INSERT,
+    NAV_MAX,
+    NAV_MIN,
+    NONE,
+    SIBLING_OPS,
+    Key,
+    Message,
+)
+from controllers.readings import Readings, RobotParams, Vec
+
+
+@dataclass(frozen=True, slots=True)
+class Decision:
+    message: Message
+    goal_step: Vec  # where the sorting rule wants to go this round, own frame, <= speed
+    keep: tuple[Vec, ...]  # tree neighbours (own frame) the step must stay in range of
+
+
+@dataclass(slots=True)
+class _Request:
+    target: int
+    op: int
+    rid: int
+    since: int
+
+
+@dataclass(slots=True)
+class _Accepted:
+    child: int
+    rid: int
+    since: int
+
+
+class SortingController:
+    def __init__(
+        self, sn: int, value: float, params: RobotParams, rng: np.random.Generator
+    ) -> None:
+        self.sn = sn
+        self.key: Key = (float(value), sn)
+        self.p = params
+        self.rng = rng
+        self.round = 0
+        self.heard: dict[int, tuple[Message, int]] = {}
+        # election / primary tree
+        self.root: Key = self.key
+        self.dist = 0
+        self.parent = NONE
+        self.stable = 0
+        self.complete = False
+        self.go = False
+        # feedback tree
+        self.children: list[int] = []
+        self.sub_max: Key = self.key
+        self.gmax: Key = self.key
+        self.on_path = False
+        self.fparent = NONE
+        # handshake
+        self.request: _Request | None = None
+        self.accepted: _Accepted | None = None
+        self.quiet_until = 0
+        self.switches = 0
+        self.approach = NONE  # wanted partner of an operation, out of reach: go nearer
+        self.far_wish = NONE  # wanted partner out of sight: ask my parent to go nearer
+
+    # ------------------------------------------------------------------ round
+    def step(self, inbox: list[Message], readings: Readings) -> Decision:
+        self.round += 1
+        for m in inbox:
+            self.heard[m.sn] = (m, self.round)
+        if self.round % 4 == 0:  # forgetting need not be exact to the round
+            horizon = self.round - self.p.neighbour_timeout
+            self.heard = {sn: mt for sn, mt in self.heard.items() if mt[1] >= horizon}
+        msgs = {sn: m for sn, (m, _) in self.heard.items()}
+
+        if not self.go:
+            self._elect(msgs)
+        if self.go:
+            self._feedback(msgs)
+            self._handshake(msgs, readings)
+            self._feedback(msgs)
+            goal, keep = self._motion(readings)
+        else:
+            goal, keep = (0.0, 0.0), ()
+        return Decision(self._message(), goal, keep)
+
+    # --------------------------------------------------------------- election
+    def _elect(self, msgs: dict[int, Message]) -> None:
+        pm = msgs.get(self.parent) if self.parent != NONE else None
+        if pm is not None and pm.go and pm.root == self.root:
+            self.go = True
+            return
+        best = (self.key, 0, NONE)
+        for sn, m in msgs.items():
+            if m.go and sn != self.parent:
+                continue  # a moving tree's hop counts are no longer BFS distances
+            cand = (m.root, m.dist + 1, sn)
+            if cand < best:
+                best = cand
+        if best != (self.root, self.dist, self.parent):
+            self.root, self.dist, self.parent = best
+            self.stable = 0
+        else:
+            self.stable += 1
+        self.children = [
+            sn for sn, m in msgs.items() if m.parent == self.sn and m.root == self.root
+        ]
+        agree = all(m.root == self.root for m in msgs.values())
+        self.sub_max = max([self.key, *(msgs[c].sub_max for c in self.children)])
+        self.complete = (
+            agree
+            and self.stable >= self.p.settle_rounds
+            and all(msgs[c].complete for c in self.children)
+        )
+        if self.parent == NONE and self.complete and msgs:
+            self.go = True
+            self.gmax = self.sub_max
+
+    # ---------------------------------------------------------- feedback tree
+    def _feedback(self, msgs: dict[int, Message]) -> None:
+        """Continuous convergecast of subtree maxima; on path iff the max is below me."""
+        self.children = [
+            sn for sn, m in msgs.items() if m.parent == self.sn and m.root == self.root
+        ]
+        best = self.key
+        for c in self.children:
+            if msgs[c].sub_max > best:
+                best = msgs[c].sub_max
+        self.sub_max = best
+        if self.parent == NONE:
+            self.gmax = self.sub_max
+            self.dist = 0
+        else:
+            pm = msgs.get(self.parent)
+            if pm is not None:
+                self.gmax = max(pm.gmax, self.sub_max)
+                self.dist = pm.dist + 1
+        self.on_path = self.sub_max == self.gmax
+        self.fparent = NONE
+        if self.on_path and self.key != self.gmax:
+            for c in self.children:
+                if msgs[c].sub_max == self.gmax:
+                    self.fparent = c
+                    break
+
+    # -------------------------------------------------------------- handshake
+    def _handshake(self, msgs: dict[int, Message], rd: Readings) -> None:
+        switched = False
+        req = self.request
+        if req is not None:
+            tm = msgs.get(req.target)
+            if tm is not None and tm.accept_to == self.sn and tm.accept_id == req.rid:
+                self.request = None
+                if self._valid(req.op, req.target, msgs, rd):
+                    self.parent = req.target
+                    self.switches += 1
+                    switched = True
+                self.quiet_until = self.round + 2
+            elif self.round - req.since > self.p.handshake_timeout:
+                self.request = None
+                self.quiet_until = self.round + 1 + int(self.rng.integers(0, 4))
+
+        acc = self.accepted
+        if acc is not None:
+            cm = msgs.get(acc.child)
+            gone = cm is None or cm.request_to != self.sn or cm.request_id != acc.rid
+            if gone or self.round - acc.since > 4 * self.p.handshake_timeout:
+                self.accepted = None
+
+        if switched or self.request is not None or self.accepted is not None:
+            return
+        for sn in sorted(msgs):
+            m = msgs[sn]
+            if m.request_to == self.sn and self._can_accept(m, msgs, rd):
+                self.accepted = _Accepted(sn, m.request_id, self.round)
+                return
+        self.approach = NONE
+        self.far_wish = NONE
+        if self.round < self.quiet_until or self.parent == NONE:
+            return
+        choice = self._choose(msgs, rd)
+        if choice is not None:
+            op, target = choice
+            self.request = _Request(target, op, self.round, self.round)
+
+    def _in_reach(self, sn: int, rd: Readings) -> bool:
+        if not self._reach_required:
+            return sn in rd.neighbours
+        rel = rd.neighbours.get(sn)
+        return rel is not None and math.hypot(*rel) <= self.p.switch_range
+
+    _reach_required = True
+
+    def _peer(self, sn: int, msgs: dict[int, Message]) -> Message | None:
+        m = msgs.get(sn)
+        return m if m is not None and m.go and m.root == self.root else None
+
+    def _candidates(self, msgs: dict[int, Message], rd: Readings) -> list[tuple[int, int]]:
+        """Operations whose conditions hold now, in order of preference, as (op, target)."""
+        pm = self._peer(self.parent, msgs)
+        if pm is None or not pm.on_path:
+            return []
+        out: list[tuple[int, int]] = []
+        gm = self._peer(pm.parent, msgs) if pm.parent != NONE else None
+        grand_ok = gm is not None and gm.on_path and self._in_reach(gm.sn, rd)
+        siblings = [
+            m
+            for sn, m in msgs.items()
+            if sn != self.sn and m.parent == self.parent and m.go and m.root == self.root
+        ]
+        if self.on_path:
+            if grand_ok and (gm.key > pm.key or pm.key > self.key):
+                out.append((DELETE, gm.sn))
+            ins = [s for s in siblings if not s.on_path and pm.key < s.key < self.key]
+            for s in sorted(ins, key=lambda m: m.key, reverse=True):
+                if self._in_reach(s.sn, rd):
+                    out.append((INSERT, s.sn))
+        else:
+            if grand_ok and self.key < pm.key:
+                out.append((NAV_MIN, gm.sn))
+            if self.key > pm.key:
+                for s in siblings:
+                    if s.on_path and self.key > s.key and self._in_reach(s.sn, rd):
+                        out.append((NAV_MAX, s.sn))
+        return out
+
+    def _choose(self, msgs: dict[int, Message], rd: Readings) -> tuple[int, int] | None:
+        for op, target in self._candidates(msgs, rd):
+            tm = msgs.get(target)
+            if tm is not None and not tm.requesting:
+                return op, target
+        # The paper assumes partners are neighbours; on a sparse path two hops can exceed
+        # the range. Then walk toward the partner instead of the geometric goal.
+        self._reach_required = False
+        try:
+            wanted = self._candidates(msgs, rd)
+        finally:
+            self._reach_required = True
+        if wanted:
+            self.approach = wanted[0][1]
+            return None
+        for op, target in self._wishes(msgs):
+            if op in ANCESTOR_OPS:
+                self.far_wish = target
+            else:
+                self.approach = self.parent  # the partner is a child of my parent
+            break
+        return None
+
+    def _wishes(self, msgs: dict[int, Message]) -> list[tuple[int, int]]:
+        """Operations I would do if my parent's relatives were in sight (as its message says)."""
+        pm = self._peer(self.parent, msgs)
+        if pm is None or not pm.on_path or pm.parent == NONE:
+            return []
+        if pm.parent in msgs:
+            return []  # in sight: handled by the reach rules
+        if (self.on_path and pm.key > self.key) or (not self.on_path and self.key < pm.key):
+            return [(NAV_MIN if not self.on_path else DELETE, pm.parent)]
+        return []
+
+    def _valid(self, op: int, target: int, msgs: dict[int, Message], rd: Readings) -> bool:
+        return (op, target) in self._candidates(msgs, rd)
+
+    def _can_accept(self, m: Message, msgs: dict[int, Message], rd: Readings) -> bool:
+        if not (m.go and m.root == self.root) or m.sn == self.parent:
+            return False
+        if not self._in_reach(m.sn, rd):
+            return False
+        if m.request_op in SIBLING_OPS:
+            return self.parent != NONE and m.parent == self.parent
+        if m.request_op in ANCESTOR_OPS:
+            pm = msgs.get(m.parent)
+            return pm is not None and pm.parent == self.sn and not pm.requesting
+        return False
+
+    # ----------------------------------------------------------------- motion
+    def _motion(self, rd: Readings) -> tuple[Vec, tuple[Vec, ...]]:
+        nb = rd.neighbours
+        tree = {self.parent, *self.children}
+        if self.request is not None:
+            tree.add(self.request.target)
+        if self.accepted is not None:
+            tree.add(self.accepted.child)
+        tree.discard(NONE)
+        keep = tuple(nb[sn] for sn in tree if sn in nb)
+        if self.parent == NONE or self.key == self.gmax:
+            return (0.0, 0.0), keep  # the min and the max hold still
+        pp = nb.get(self.parent)
+        if pp is None:
+            return (0.0, 0.0), keep
+        target = self.approach
+        if target == NONE and self.parent in nb:
+            for c in self.children:
+                cm = self.heard[c][0]
+                if cm.far_wish == self.parent:
+                    target = self.parent  # a child cannot see my parent: bring it closer
+                    break
+        if target != NONE and target in nb:
+            pp = nb[target]
+            d = math.hypot(*pp)
+            gx, gy = pp[0] / d * self.p.speed, pp[1] / d * self.p.speed
+        elif self.on_path:
+            fp = nb.get(self.fparent)
+            if fp is None:
+                return (0.0, 0.0), keep
+            gx, gy = (pp[0] + fp[0]) / 2, (pp[1] + fp[1]) / 2
+        else:
+            d = math.hypot(*pp)
+            stop = 2 * self.p.radius + self.p.clearance + self.p.standoff_extra
+            if d <= stop:
+                return (0.0, 0.0), keep
+            gx, gy = pp[0] / d * (d - stop), pp[1] / d * (d - stop)
+        n = math.hypot(gx, gy)
+        if n > self.p.speed:
+            gx, gy = gx / n * self.p.speed, gy / n * self.p.speed
+        return (gx, gy), keep
+
+    # ---------------------------------------------------------------- message
+    def _message(self) -> Message:
+        req, acc = self.request, self.accepted
+        return Message(
+            sn=self.sn,
+            key=self.key,
+            root=self.root,
+            dist=self.dist,
+            parent=self.parent,
+            complete=self.complete,
+            go=self.go,
+            sub_max=self.sub_max,
+            gmax=self.gmax,
+            on_path=self.on_path,
+            requesting=req is not None,
+            request_to=req.target if req else NONE,
+            request_op=req.op if req else 0,
+            request_id=req.rid if req else 0,
+            accept_to=acc.child if acc else NONE,
+            accept_id=acc.rid if acc else 0,
+            far_wish=self.far_wish,
+        )

@@ -1,0 +1,294 @@
+"""One round at a time: bus -> controllers -> avoidance -> physics -> metrics (SPEC §3)."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from controllers.messages import NONE
+from controllers.readings import RobotParams
+from controllers.robot import Robot
+from sim import metrics
+from sim.placement import line_length_needed, make_layout, minmax_distance
+from sim.result import Result, RobotState
+from sim.scenario import Scenario
+from sim.sensing import neighbour_pairs, read_all
+from sim.world import World
+
+
+@dataclass(frozen=True)
+class RoundInfo:
+    round: int
+    moved: float  # largest true displacement this round
+    sorted: bool
+    converged: bool
+    electing: bool
+
+
+class Simulation:
+    """Holds the truth of one run. Robots see only what ``sim.sensing`` and the bus give them."""
+
+    def __init__(self, scenario: Scenario, source: str = "scenario") -> None:
+        self.scenario = s = scenario
+        seeds = np.random.SeedSequence(s.seed).spawn(3)
+        place_rng, bus_rng, self._sense_rng = (np.random.default_rng(x) for x in seeds)
+        layout = make_layout(s, place_rng, source)
+        r = s.robots
+        self.params = RobotParams(
+            radius=r.radius,
+            speed=r.speed,
+            comm_range=r.comm_range,
+            sense_range=r.sense_range,
+            clearance=s.avoidance.margin,
+        )
+        self.world = World(
+            s.world.size, r.radius, s.physics.solid, s.physics.round_dt, s.physics.substeps, r.speed
+        )
+        for ob in s.obstacles:
+            if ob.circle is not None:
+                self.world.add_circle_obstacle(ob.circle.center, ob.circle.radius)
+            else:
+                self.world.add_polygon_obstacle(ob.polygon)
+        from sim.bus import Bus
+
+        self.bus = Bus(s.bus.drop, s.bus.delay, bus_rng)
+        self.robots: dict[int, Robot] = {}
+        self.values: dict[int, float] = {}
+        self.removed: dict[int, RobotState] = {}
+        for rid, value, pos, heading in zip(
+            layout.ids.tolist(),
+            layout.values.tolist(),
+            layout.positions,
+            layout.headings,
+            strict=True,
+        ):
+            self._add(rid, value, pos, heading)
+        need = line_length_needed(s.n, r.radius, s.avoidance.margin)
+        self.feasible = minmax_distance(layout.values, layout.ids, layout.positions) >= need - 1e-9
+        keys = [(v, i) for v, i in zip(layout.values.tolist(), layout.ids.tolist(), strict=True)]
+        self.lower_bound = metrics.lower_bound_rounds(layout.positions, keys, r.speed)
+        self.warnings: list[str] = []
+        if not self.feasible:
+            self.warnings.append(
+                f"min-max distance is below {need:.1f}: the robots cannot fit on one line"
+            )
+        self.round = 0
+        self.sorted_round: int | None = None
+        self.election_round: int | None = None
+        self.converged = False
+        self.waits = 0
+        self.travel: dict[int, float] = dict.fromkeys(self.robots, 0.0)
+        self.tree_breaks = 0
+        self.disconnections = 0
+        self.tree_violations = 0
+        self._broken: set[int] = set()
+        self._was_connected = True
+        self._events = sorted(s.events, key=lambda e: e.round)
+        self._path: list[int] = []
+        self.timing = dict.fromkeys(("sensing", "controllers", "bus", "physics", "metrics"), 0.0)
+
+    def _add(self, rid: int, value: float, pos, heading: float) -> None:
+        rng = np.random.default_rng([self.scenario.seed, rid, 1])
+        self.robots[rid] = Robot(rid, value, self.params, self.scenario.avoidance.method, rng)
+        self.values[rid] = value
+        self.world.add_robot(rid, pos, heading)
+
+    # ------------------------------------------------------------------ truth
+    def keys(self) -> dict[int, tuple[float, int]]:
+        return {rid: (self.values[rid], rid) for rid in self.robots}
+
+    def parents(self) -> dict[int, int]:
+        return {rid: rb.brain.parent for rid, rb in self.robots.items()}
+
+    def positions_by_id(self) -> dict[int, np.ndarray]:
+        return dict(zip(self.world.ids, self.world.positions(), strict=True))
+
+    # ----------------------------------------------------------------- events
+    def _apply_events(self) -> None:
+        while self._events and self._events[0].round <= self.round:
+            ev = self._events.pop(0)
+            pos = self.positions_by_id()
+            for rid in ev.remove:
+                if rid in self.robots:
+                    p = pos[rid]
+                    self.removed[rid] = RobotState(
+                        rid, self.values[rid], float(p[0]), float(p[1]), False, True
+                    )
+                    del self.robots[rid]
+                    self.world.remove_robot(rid)
+                    self.bus.forget(rid)
+            for spec in ev.add:
+                self._add(spec.id, spec.value, spec.position, 0.0)
+                self.travel.setdefault(spec.id, 0.0)
+
+    # ------------------------------------------------------------------ round
+    def step(self) -> RoundInfo:
+        clock = time.perf_counter
+        t0 = clock()
+        self.round += 1
+        self._apply_events()
+        w, p = self.world, self.params
+        ids = list(w.ids)
+        pos = w.positions()
+        heads = w.headings()
+        reach = max(p.comm_range, p.sense_range)
+        pairs = neighbour_pairs(pos, reach)
+        if len(pairs):
+            d = np.hypot(*(pos[pairs[:, 0]] - pos[pairs[:, 1]]).T)
+            comm_pairs = pairs[d <= p.comm_range]
+            close = pairs[d <= 2 * p.radius + 4 * p.speed]
+        else:
+            comm_pairs = close = pairs
+        connected = metrics.connected(len(ids), comm_pairs)
+        if self._was_connected and not connected:
+            self.disconnections += 1
+        self._was_connected = connected
+
+        inboxes = self.bus.deliver()
+        readings = read_all(
+            ids,
+            pos,
+            heads,
+            pairs,
+            p.comm_range,
+            p.sense_range,
+            self.scenario.sensing.noise,
+            self._sense_rng,
+        )
+        t1 = clock()
+        cmds = [
+            self.robots[rid].step(inboxes.get(rid, []), readings[i]) for i, rid in enumerate(ids)
+        ]
+        t2 = clock()
+        self.bus.send(ids, [c.message for c in cmds], comm_pairs)
+        self.neighbour_count = 2 * len(comm_pairs) / max(1, len(ids))
+        t3 = clock()
+
+        steps = np.array([c.step for c in cmds], dtype=float).reshape(-1, 2)
+        self.waits += sum(c.waited for c in cmds)
+        c, s = np.cos(heads), np.sin(heads)
+        world_steps = np.column_stack(
+            [c * steps[:, 0] - s * steps[:, 1], s * steps[:, 0] + c * steps[:, 1]]
+        )
+        w.step_round(world_steps / self.scenario.physics.round_dt, close)
+        t4 = clock()
+
+        new = w.positions()
+        moved = np.hypot(*(new - pos).T) if len(ids) else np.zeros(0)
+        for rid, m in zip(ids, moved.tolist(), strict=True):
+            self.travel[rid] += m
+        info = self._measure(ids, new, moved)
+        tm = self.timing
+        tm["sensing"] += t1 - t0
+        tm["controllers"] += t2 - t1
+        tm["bus"] += t3 - t2
+        tm["physics"] += t4 - t3
+        tm["metrics"] += clock() - t4
+        return info
+
+    def _measure(self, ids: list[int], pos: np.ndarray, moved: np.ndarray) -> RoundInfo:
+        brains = [self.robots[rid].brain for rid in ids]
+        electing = not all(b.go for b in brains)
+        if self.election_round is None and not electing:
+            self.election_round = self.round
+        parents = {rid: b.parent for rid, b in zip(ids, brains, strict=True)}
+        keys = self.keys()
+        if any(b.go for b in brains) and not metrics.is_one_tree(parents):
+            self.tree_violations += 1
+        index = {rid: i for i, rid in enumerate(ids)}
+        edges = [(index[r], index[q]) for r, q in parents.items() if q != NONE and q in index]
+        broken: set[int] = set()
+        if edges:
+            e = np.array(edges)
+            long = np.hypot(*(pos[e[:, 0]] - pos[e[:, 1]]).T) > self.params.comm_range
+            broken = {ids[i] for i in e[long, 0].tolist()}
+        self.tree_breaks += len(broken - self._broken)
+        self._broken = broken
+        self._path = metrics.main_path(parents, keys)
+        is_sorted = metrics.is_sorted(self._path, keys)
+        if is_sorted and self.sorted_round is None:
+            self.sorted_round = self.round
+        converged = False
+        if is_sorted:
+            errs = metrics.goal_errors(self._path, {rid: pos[index[rid]] for rid in ids})
+            converged = bool(np.all(errs <= self.scenario.stop.tolerance))
+        self.converged = converged
+        return RoundInfo(
+            self.round, float(moved.max()) if len(moved) else 0.0, is_sorted, converged, electing
+        )
+
+    # -------------------------------------------------------------------- run
+    def run(
+        self,
+        max_rounds: int | None = None,
+        should_stop: Callable[[], bool] | None = None,
+        on_round: Callable[[Simulation, RoundInfo], None] | None = None,
+    ) -> Result:
+        limit = max_rounds or self.scenario.stop.max_rounds
+        t0 = time.perf_counter()
+        interrupted = False
+        while self.round < limit:
+            info = self.step()
+            if on_round is not None:
+                on_round(self, info)
+            if info.converged:
+                break
+            if should_stop is not None and should_stop():
+                interrupted = True
+                break
+        return self.result(time.perf_counter() - t0, interrupted)
+
+    def result(self, wall_time: float, interrupted: bool = False) -> Result:
+        s = self.scenario
+        pos = self.positions_by_id()
+        on_path = set(self._path)
+        robots = [
+            RobotState(
+                rid, self.values[rid], float(pos[rid][0]), float(pos[rid][1]), rid in on_path
+            )
+            for rid in sorted(self.robots)
+        ] + [self.removed[rid] for rid in sorted(self.removed)]
+        travel = list(self.travel.values())
+        clearance = self.world.min_clearance
+        return Result(
+            scenario=s.name,
+            seed=s.seed,
+            avoidance=s.avoidance.method,
+            converged=self.converged,
+            rounds=self.round,
+            sorted_round=self.sorted_round,
+            contacts={
+                "robot_robot": self.world.robot_robot,
+                "robot_obstacle": self.world.robot_obstacle,
+            },
+            min_clearance=round(clearance, 6) if np.isfinite(clearance) else None,
+            waits=self.waits,
+            travel={"total": round(sum(travel), 4), "max": round(max(travel, default=0.0), 4)},
+            messages={
+                "sent": self.bus.sent,
+                "delivered": self.bus.delivered,
+                "dropped": self.bus.dropped,
+            },
+            tree_breaks=self.tree_breaks,
+            disconnections=self.disconnections,
+            feasible=self.feasible,
+            lower_bound_rounds=self.lower_bound,
+            wall_time_s=round(wall_time, 3),
+            robots=robots,
+            path=list(self._path),
+            solid=s.physics.solid,
+            n=len(self.robots),
+            election_round=self.election_round,
+            tree_violations=self.tree_violations,
+            parent_switches=sum(rb.brain.switches for rb in self.robots.values()),
+            interrupted=interrupted,
+            warnings=list(self.warnings),
+        )
+
+
+def run(scenario: Scenario, **kwargs) -> Result:
+    """Run a scenario to convergence or ``stop.max_rounds``; the notebook entry point."""
+    return Simulation(scenario).run(**kwargs)

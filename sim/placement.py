@@ -1,0 +1,111 @@
+"""Initial robot layout: explicit lists or seeded random placement (SPEC §6)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
+
+from sim.errors import ScenarioError
+from sim.scenario import Scenario
+
+MAX_TRIES = 2000
+
+
+@dataclass(frozen=True)
+class Layout:
+    ids: np.ndarray  # (n,) int
+    values: np.ndarray  # (n,) float
+    positions: np.ndarray  # (n, 2)
+    headings: np.ndarray  # (n,) radians: each robot's own frame
+
+
+def components(positions: np.ndarray, comm_range: float) -> list[int]:
+    """Sizes of the groups of the communication graph, largest first."""
+    n = len(positions)
+    pairs = cKDTree(positions).query_pairs(comm_range, output_type="ndarray")
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    _, labels = connected_components(graph, directed=False)
+    return sorted(np.bincount(labels).tolist(), reverse=True)
+
+
+def line_length_needed(n: int, radius: float, clearance: float) -> float:
+    """Min-max distance needed for n discs to lie on one line (SPEC §4.3)."""
+    return (n - 1) * (2 * radius + clearance)
+
+
+def minmax_distance(values: np.ndarray, ids: np.ndarray, positions: np.ndarray) -> float:
+    order = np.lexsort((ids, values))
+    return float(np.linalg.norm(positions[order[-1]] - positions[order[0]]))
+
+
+def _random_positions(
+    rng: np.random.Generator, n: int, size: tuple[float, float], radius: float, gap: float
+) -> np.ndarray | None:
+    """Uniform non-overlapping discs, by rejection in batches."""
+    w, h = size
+    lo = np.array([radius, radius])
+    hi = np.array([w - radius, h - radius])
+    pts = np.empty((0, 2))
+    min_d = 2 * radius + gap
+    for _ in range(200):
+        cand = rng.uniform(lo, hi, size=(max(16, 2 * (n - len(pts))), 2))
+        for c in cand:
+            if len(pts) and np.min(np.sum((pts - c) ** 2, axis=1)) < min_d**2:
+                continue
+            pts = np.vstack([pts, c])
+            if len(pts) == n:
+                return pts
+    return None
+
+
+def make_layout(s: Scenario, rng: np.random.Generator, source: str = "scenario") -> Layout:
+    r = s.robots
+    if r.list is not None:
+        ids = np.array([rb.id for rb in r.list], dtype=int)
+        values = np.array([rb.value for rb in r.list], dtype=float)
+        pos = np.array([rb.position for rb in r.list], dtype=float)
+        groups = components(pos, r.comm_range)
+        if len(groups) > 1:
+            raise ScenarioError(
+                source,
+                f"initial communication graph is not connected: groups of {groups} robots",
+                "robots.list",
+            )
+        return Layout(ids, values, pos, rng.uniform(-np.pi, np.pi, len(ids)))
+
+    n = s.n
+    ids = np.arange(n)
+    need = line_length_needed(n, r.radius, s.avoidance.margin) if r.fit_line else 0.0
+    failures = {"overlap": 0, "connected": 0, "fit_line": 0}
+    for _ in range(MAX_TRIES):
+        pos = _random_positions(rng, n, s.world.size, r.radius, s.avoidance.margin)
+        if pos is None:
+            failures["overlap"] += 1
+            continue
+        values = rng.permutation(n).astype(float)
+        if len(components(pos, r.comm_range)) > 1:
+            failures["connected"] += 1
+            continue
+        if minmax_distance(values, ids, pos) < need:
+            # The same layout with other values often fits: try a few permutations.
+            for _ in range(20):
+                values = rng.permutation(n).astype(float)
+                if minmax_distance(values, ids, pos) >= need:
+                    break
+            else:
+                failures["fit_line"] += 1
+                continue
+        return Layout(ids, values, pos, rng.uniform(-np.pi, np.pi, n))
+    worst = max(failures, key=lambda k: failures[k])
+    what = {
+        "overlap": "robots do not fit without overlapping",
+        "connected": "no connected communication graph found (comm_range too small?)",
+        "fit_line": f"min-max distance never reached {need:.1f} (fit_line)",
+    }[worst]
+    raise ScenarioError(
+        source, f"random placement failed after {MAX_TRIES} tries: {what}", "robots"
+    )

@@ -1,0 +1,254 @@
+"""Scenario schema (SPEC §6), loading with errors that name the file and the key."""
+
+from __future__ import annotations
+
+import difflib
+import math
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from sim.errors import ScenarioError
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+Vec2 = tuple[float, float]
+
+
+class World(_Strict):
+    size: tuple[float, float] = (100.0, 100.0)
+
+    @field_validator("size")
+    @classmethod
+    def _positive(cls, v: tuple[float, float]) -> tuple[float, float]:
+        if v[0] <= 0 or v[1] <= 0:
+            raise ValueError("width and height must be > 0")
+        return v
+
+
+class RobotSpec(_Strict):
+    id: int = Field(ge=0)
+    value: float
+    position: Vec2
+
+
+class Robots(_Strict):
+    count: int | None = Field(default=None, ge=2)
+    radius: float = Field(default=0.5, gt=0)
+    speed: float = Field(default=1.0, gt=0)
+    comm_range: float = Field(default=25.0, gt=0)
+    sense_range: float = Field(default=5.0, gt=0)
+    placement: Literal["random"] = "random"
+    fit_line: bool = True
+    list: tuple[RobotSpec, ...] | None = None
+
+    @model_validator(mode="after")
+    def _count_or_list(self) -> Robots:
+        if self.list is None and self.count is None:
+            raise ValueError("give either robots.count or robots.list")
+        if self.list is not None and len(self.list) < 2:
+            raise ValueError("robots.list needs at least 2 robots")
+        if self.comm_range <= 2 * self.radius:
+            raise ValueError("comm_range must be larger than 2 * radius")
+        return self
+
+
+class Avoidance(_Strict):
+    method: Literal["none", "fgm"] = "fgm"
+    alpha: float = Field(default=1.0, ge=0)
+    beta: float = Field(default=1.0, ge=0)
+    fov_deg: float = Field(default=180.0, gt=0, le=360)
+    margin: float = Field(default=0.1, ge=0)
+
+
+class Bus(_Strict):
+    drop: float = Field(default=0.0, ge=0, le=1)
+    delay: int = Field(default=0, ge=0)
+
+
+class Sensing(_Strict):
+    noise: float = Field(default=0.0, ge=0)
+
+
+class Physics(_Strict):
+    round_dt: float = Field(default=0.1, gt=0)
+    substeps: int = Field(default=4, ge=1)
+    solid: bool = True
+
+
+class Stop(_Strict):
+    max_rounds: int = Field(default=5000, ge=1)
+    tolerance: float = Field(default=0.05, gt=0)
+
+
+class CircleObstacle(_Strict):
+    center: Vec2
+    radius: float = Field(gt=0)
+
+
+class Obstacle(_Strict):
+    polygon: tuple[Vec2, ...] | None = None
+    circle: CircleObstacle | None = None
+
+    @model_validator(mode="after")
+    def _one_shape(self) -> Obstacle:
+        if (self.polygon is None) == (self.circle is None):
+            raise ValueError("an obstacle is exactly one of polygon or circle")
+        if self.polygon is not None and len(self.polygon) < 3:
+            raise ValueError("a polygon needs at least 3 points")
+        return self
+
+
+class Event(_Strict):
+    round: int = Field(ge=0)
+    remove: tuple[int, ...] = ()
+    add: tuple[RobotSpec, ...] = ()
+
+
+class Scenario(_Strict):
+    name: str = ""
+    seed: int = 0
+    world: World = World()
+    robots: Robots
+    avoidance: Avoidance = Avoidance()
+    bus: Bus = Bus()
+    sensing: Sensing = Sensing()
+    physics: Physics = Physics()
+    stop: Stop = Stop()
+    obstacles: tuple[Obstacle, ...] = ()
+    events: tuple[Event, ...] = ()
+
+    @property
+    def n(self) -> int:
+        return len(self.robots.list) if self.robots.list is not None else int(self.robots.count)
+
+    def with_overrides(self, **dotted: Any) -> Scenario:
+        """A copy with dotted keys replaced, e.g. ``{"avoidance.method": "none"}``; validated."""
+        data = self.model_dump()
+        for key, value in dotted.items():
+            node = data
+            parts = key.split(".")
+            for part in parts[:-1]:
+                node = node[part]
+            node[parts[-1]] = value
+        return from_dict(data, source="<overrides>")
+
+
+def _key_path(loc: tuple[Any, ...]) -> str:
+    parts: list[str] = []
+    for item in loc:
+        if isinstance(item, int):
+            parts[-1:] = [f"{parts[-1]}[{item}]"] if parts else [f"[{item}]"]
+        else:
+            parts.append(str(item))
+    return ".".join(parts)
+
+
+def _known_keys(loc: tuple[Any, ...]) -> list[str]:
+    model: Any = Scenario
+    for item in loc[:-1]:
+        if isinstance(item, int):
+            continue
+        field = model.model_fields.get(item)
+        if field is None:
+            return []
+        ann = field.annotation
+        model = _model_in(ann)
+        if model is None:
+            return []
+    return list(model.model_fields)
+
+
+def _model_in(annotation: Any) -> Any:
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    for arg in getattr(annotation, "__args__", ()) or ():
+        found = _model_in(arg)
+        if found is not None:
+            return found
+    return None
+
+
+def _first_error(exc: ValidationError) -> tuple[str, str]:
+    err = exc.errors()[0]
+    loc = tuple(x for x in err["loc"] if not (isinstance(x, str) and x.startswith("function-")))
+    key = _key_path(loc) or "(top level)"
+    if err["type"] == "extra_forbidden":
+        name = str(loc[-1])
+        close = difflib.get_close_matches(name, _known_keys(loc), n=1)
+        hint = f" (did you mean '{close[0]}'?)" if close else ""
+        return key, f"unknown key{hint}"
+    msg = err["msg"]
+    if msg.startswith("Value error, "):
+        msg = msg[len("Value error, ") :]
+    return key, msg
+
+
+def from_dict(data: Any, source: str = "<dict>", name: str | None = None) -> Scenario:
+    """Validate a scenario document; raise ScenarioError naming the source and key."""
+    if not isinstance(data, dict):
+        raise ScenarioError(source, "a scenario must be a mapping of keys to values")
+    if "name" not in data or not data.get("name"):
+        data = {**data, "name": name or Path(source).stem}
+    try:
+        scenario = Scenario.model_validate(data)
+    except ValidationError as exc:
+        key, msg = _first_error(exc)
+        raise ScenarioError(source, msg, key) from None
+    _check_explicit_robots(scenario, source)
+    return scenario
+
+
+def load(path: str | Path) -> Scenario:
+    """Read and validate a scenario YAML file."""
+    path = Path(path)
+    source = str(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise ScenarioError(source, "no such file") from None
+    except OSError as exc:
+        raise ScenarioError(source, f"cannot read: {exc.strerror}") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"line {mark.line + 1}: " if mark is not None else ""
+        problem = getattr(exc, "problem", None) or "invalid YAML"
+        raise ScenarioError(source, f"YAML syntax error: {where}{problem}") from None
+    return from_dict(data, source=source, name=path.stem)
+
+
+def _check_explicit_robots(s: Scenario, source: str) -> None:
+    r = s.robots
+    w, h = s.world.size
+    if r.list is None:
+        area_needed = s.n * math.pi * r.radius**2
+        if area_needed > 0.5 * w * h:
+            raise ScenarioError(
+                source, f"world {w}x{h} is too small for {s.n} robots", "world.size"
+            )
+        return
+    seen: set[int] = set()
+    for i, robot in enumerate(r.list):
+        key = f"robots.list[{i}]"
+        if robot.id in seen:
+            raise ScenarioError(source, f"duplicate id {robot.id}", f"{key}.id")
+        seen.add(robot.id)
+        x, y = robot.position
+        if not (r.radius <= x <= w - r.radius and r.radius <= y <= h - r.radius):
+            raise ScenarioError(source, "robot touches or is outside the wall", f"{key}.position")
+    pts = [rb.position for rb in r.list]
+    for i in range(len(pts)):
+        for j in range(i):
+            if math.dist(pts[i], pts[j]) < 2 * r.radius:
+                raise ScenarioError(
+                    source,
+                    f"robot {r.list[i].id} overlaps robot {r.list[j].id}",
+                    f"robots.list[{i}].position",
+                )

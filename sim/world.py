@@ -1,0 +1,158 @@
+"""The pymunk world: robot discs driven through force-limited joints, walls, contact counting."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+import pymunk
+from scipy.spatial import cKDTree
+
+ROBOT, OBSTACLE = 1, 2
+
+
+class World:
+    """Owns the physical truth. Robots are keyed by id; ``ids`` keeps their order."""
+
+    def __init__(
+        self,
+        size: tuple[float, float],
+        radius: float,
+        solid: bool,
+        round_dt: float,
+        substeps: int,
+        speed: float,
+    ) -> None:
+        self.size = size
+        self.radius = radius
+        self.solid = solid
+        self.round_dt = round_dt
+        self.substeps = substeps
+        self.space = pymunk.Space()
+        self.space.gravity = (0.0, 0.0)
+        self.mass = 1.0
+        # enough force to reach full speed within one physics step, no more
+        self.max_force = self.mass * (speed / round_dt) / (round_dt / substeps) * 2.0
+        self.max_step = speed
+        self.ids: list[int] = []
+        self.bodies: list[pymunk.Body] = []
+        self.controls: list[pymunk.Body] = []
+        self._index: dict[int, int] = {}
+        self._shapes: list[pymunk.Circle] = []
+        self._joints: list[pymunk.Constraint] = []
+        self.robot_robot = 0
+        self.robot_obstacle = 0
+        self.in_contact: set[int] = set()
+        self.min_clearance = math.inf
+        self.space.on_collision(ROBOT, ROBOT, begin=self._robot_robot)
+        self.space.on_collision(ROBOT, OBSTACLE, begin=self._robot_obstacle)
+        self._add_walls()
+
+    # ----------------------------------------------------------------- set-up
+    def _add_walls(self) -> None:
+        w, h = self.size
+        body = self.space.static_body
+        corners = [(0, 0), (w, 0), (w, h), (0, h)]
+        for a, b in zip(corners, corners[1:] + corners[:1], strict=True):
+            seg = pymunk.Segment(body, a, b, 0.0)
+            seg.collision_type = OBSTACLE
+            seg.friction = 0.0
+            self.space.add(seg)
+
+    def add_circle_obstacle(self, center: Sequence[float], radius: float) -> None:
+        c = pymunk.Circle(self.space.static_body, radius, tuple(center))
+        c.collision_type = OBSTACLE
+        self.space.add(c)
+
+    def add_polygon_obstacle(self, points: Sequence[Sequence[float]]) -> None:
+        p = pymunk.Poly(self.space.static_body, [tuple(q) for q in points])
+        p.collision_type = OBSTACLE
+        self.space.add(p)
+
+    def add_robot(self, rid: int, position: Sequence[float], heading: float) -> None:
+        body = pymunk.Body(self.mass, math.inf)  # discs turn only where we turn them
+        body.position = tuple(position)
+        body.angle = heading
+        shape = pymunk.Circle(body, self.radius)
+        shape.collision_type = ROBOT
+        shape.sensor = not self.solid
+        shape.friction = 0.0
+        shape.elasticity = 0.0
+        control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+        control.position = body.position
+        joint = pymunk.PivotJoint(control, body, (0, 0), (0, 0))
+        joint.max_bias = 0.0  # match velocity only: a blocked robot is not dragged through
+        joint.max_force = self.max_force
+        shape.robot_id = rid  # type: ignore[attr-defined]
+        self.space.add(body, shape, control, joint)
+        self._index[rid] = len(self.ids)
+        self.ids.append(rid)
+        self.bodies.append(body)
+        self.controls.append(control)
+        self._shapes.append(shape)
+        self._joints.append(joint)
+
+    def remove_robot(self, rid: int) -> None:
+        i = self._index.pop(rid)
+        self.space.remove(self.bodies[i], self._shapes[i], self.controls[i], self._joints[i])
+        for seq in (self.ids, self.bodies, self.controls, self._shapes, self._joints):
+            del seq[i]
+        self._index = {r: k for k, r in enumerate(self.ids)}
+
+    # ---------------------------------------------------------------- reading
+    def positions(self) -> np.ndarray:
+        if not self.bodies:
+            return np.empty((0, 2))
+        return np.array([tuple(b.position) for b in self.bodies], dtype=float)
+
+    def headings(self) -> np.ndarray:
+        return np.array([b.angle for b in self.bodies], dtype=float)
+
+    def index_of(self, rid: int) -> int:
+        return self._index[rid]
+
+    # --------------------------------------------------------------- stepping
+    def _robot_robot(self, arb: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
+        self.robot_robot += 1
+        a, b = arb.shapes
+        self.in_contact.update((a.robot_id, b.robot_id))  # type: ignore[attr-defined]
+
+    def _robot_obstacle(self, arb: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
+        self.robot_obstacle += 1
+        for s in arb.shapes:
+            rid = getattr(s, "robot_id", None)
+            if rid is not None:
+                self.in_contact.add(rid)
+
+    def step_round(self, velocities: np.ndarray, close: np.ndarray | None = None) -> None:
+        """Hold each robot's commanded world-frame velocity for one round.
+
+        ``close``: index pairs that can come into contact this round (None: find them here);
+        clearance is tracked on those pairs at every physics step.
+        """
+        self.in_contact = set()
+        if close is None:
+            reach = 2 * self.radius + 4 * self.max_step
+            close = cKDTree(self.positions()).query_pairs(reach, output_type="ndarray")
+        for control, (vx, vy) in zip(self.controls, velocities, strict=True):
+            control.velocity = (float(vx), float(vy))
+        dt = self.round_dt / self.substeps
+        for _ in range(self.substeps):
+            self.space.step(dt)
+            self._track_clearance(close)
+        for body in self.bodies:  # nothing coasts into the next round
+            body.velocity = (0.0, 0.0)
+
+    def _track_clearance(self, close: np.ndarray) -> None:
+        if len(close) == 0:
+            return
+        idx = np.unique(close)
+        where = np.empty(len(self.bodies), dtype=int)
+        where[idx] = np.arange(len(idx))
+        b = self.bodies
+        pos = np.array([tuple(b[i].position) for i in idx.tolist()])
+        delta = pos[where[close[:, 0]]] - pos[where[close[:, 1]]]
+        gap = float(np.sqrt(np.min(np.einsum("ij,ij->i", delta, delta)))) - 2 * self.radius
+        if gap < self.min_clearance:
+            self.min_clearance = gap

@@ -1,0 +1,92 @@
+"""Each topological operation on a small hand-built tree, before and after (SPEC §4.2)."""
+
+from harness import NONE, HandSwarm
+
+
+def line(*xs):
+    return [(float(x), 0.0) for x in xs]
+
+
+def test_insertion_branch_sibling_joins_path():
+    # path A(1) - U(5) - M(9); S(3) a branch child of A: p < s < u, so U takes S
+    a, u, m, s = line(0, 10, 20, 5)
+    sw = HandSwarm(
+        {0: (1, a), 1: (5, u), 2: (9, m), 3: (3, s)},
+        parents={0: NONE, 1: 0, 2: 1, 3: 0},
+    )
+    assert sw.run_until_change() == (1, 0, 3)
+    for _ in range(3):
+        sw.step()
+    assert sw.ctrl[3].on_path and sw.ctrl[1].on_path
+
+
+def test_deletion_when_parent_larger():
+    # path A(1) - P(8) - U(5) - M(9): p > u, so U takes its grandparent A and P leaves
+    a, p, u, m = line(0, 5, 10, 15)
+    sw = HandSwarm(
+        {0: (1, a), 1: (8, p), 2: (5, u), 3: (9, m)},
+        parents={0: NONE, 1: 0, 2: 1, 3: 2},
+    )
+    assert sw.run_until_change() == (2, 1, 0)
+    for _ in range(3):
+        sw.step()
+    assert not sw.ctrl[1].on_path
+
+
+def test_deletion_when_grandparent_larger():
+    # path A(0) - G(6) - P(2) - U(7) - M(9): g > p, so U takes G.
+    # A is out of P's reach so P cannot delete itself first.
+    a, g, p, u, m = line(0, 20, 30, 35, 40)
+    sw = HandSwarm(
+        {0: (0, a), 1: (6, g), 2: (2, p), 3: (7, u), 4: (9, m)},
+        parents={0: NONE, 1: 0, 2: 1, 3: 2, 4: 3},
+    )
+    assert sw.run_until_change() == (3, 2, 1)
+
+
+def test_navigation_to_minimum():
+    # path A(1) - P(5) - M(9); U(3) a branch child of P with u < p: U takes A
+    a, p, m, u = line(0, 10, 20, 12)
+    sw = HandSwarm(
+        {0: (1, a), 1: (5, p), 2: (9, m), 3: (3, u)},
+        parents={0: NONE, 1: 0, 2: 1, 3: 1},
+    )
+    assert sw.run_until_change() == (3, 1, 0)
+
+
+def test_navigation_to_maximum():
+    # path A(1) - S(4) - M(9); U(6) a branch child of A with u > p and u > s: U takes S
+    a, s, m, u = line(0, 10, 20, 3)
+    sw = HandSwarm(
+        {0: (1, a), 1: (4, s), 2: (9, m), 3: (6, u)},
+        parents={0: NONE, 1: 0, 2: 1, 3: 0},
+    )
+    assert sw.run_until_change() == (3, 0, 1)
+
+
+def test_two_requests_one_parent_one_acceptance():
+    # U1(3) and U2(2), branch children of P(5), both navigate to A in the same round
+    a, p, m, u1, u2 = line(0, 10, 20, 12, 8)
+    sw = HandSwarm(
+        {0: (1, a), 1: (5, p), 2: (9, m), 3: (3, u1), 4: (2, u2)},
+        parents={0: NONE, 1: 0, 2: 1, 3: 1, 4: 1},
+    )
+    for _ in range(5):
+        sw.step()
+        requests = {sn: m.request_to for sn, m in sw.outbox.items()}
+        if requests[3] != NONE or requests[4] != NONE:
+            break
+    assert requests[3] == 0 and requests[4] == 0  # both ask A in the same round
+    sw.step()
+    assert sw.outbox[0].accept_to in (3, 4)  # A answers exactly one of them
+    accepted = sw.outbox[0].accept_to
+    sw.step()
+    moved = {sn for sn in (3, 4) if sw.ctrl[sn].parent == 0}
+    assert moved == {accepted}
+
+
+def test_no_operation_without_go():
+    a, u, m, s = line(0, 10, 20, 5)
+    sw = HandSwarm({0: (1, a), 1: (5, u), 2: (9, m), 3: (3, s)})
+    sw.step()
+    assert all(d.goal_step == (0.0, 0.0) for d in sw.decisions.values())
