@@ -26,4 +26,14 @@ def no_avoidance(step: Vec, readings: Readings, params: RobotParams) -> Filtered
     return Filtered(step)
 
 
-FILTERS: dict[str, AvoidanceFilter] = {"none": no_avoidance}
+def make_filter(
+    method: str, alpha: float = 1.0, beta: float = 1.0, fov_deg: float = 180.0, margin: float = 0.1
+) -> AvoidanceFilter:
+    """The filter a scenario's ``avoidance`` section names."""
+    if method == "none":
+        return no_avoidance
+    if method == "fgm":
+        from controllers.fgm import FollowTheGap
+
+        return FollowTheGap(alpha=alpha, beta=beta, fov_deg=fov_deg, margin=margin)
+    raise ValueError(f"unknown avoidance method {method!r}")

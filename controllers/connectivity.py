@@ -16,22 +16,20 @@ from collections.abc import Iterable
 from controllers.readings import Vec
 
 
-def limit_step(step: Vec, keep: Iterable[Vec], max_dist: float, speed: float) -> Vec:
-    """The longest part of ``step`` that keeps every edge; if that is nothing and an edge is
-    stretched (a push, noise), a step back toward the farthest neighbour that keeps them all."""
-    keep = list(keep)
-    out = _shorten(step, keep, max_dist, speed)
-    if out != (0.0, 0.0) or not keep:
-        return out
+def pull_back(keep: list[Vec], max_dist: float, speed: float) -> Vec | None:
+    """A full step toward the farthest tree neighbour when that edge is stretched (a push,
+    noise); None when no edge is."""
+    if not keep:
+        return None
     qx, qy = max(keep, key=lambda q: q[0] * q[0] + q[1] * q[1])
     d = math.hypot(qx, qy)
     if d <= max_dist:
-        return out
-    back = (qx / d * speed, qy / d * speed)
-    return _shorten(back, keep, max_dist, speed)
+        return None
+    return (qx / d * speed, qy / d * speed)
 
 
-def _shorten(step: Vec, keep: list[Vec], max_dist: float, speed: float) -> Vec:
+def limit_step(step: Vec, keep: Iterable[Vec], max_dist: float, speed: float) -> Vec:
+    """The longest part of ``step`` that keeps every edge."""
     sx, sy = step
     ss = sx * sx + sy * sy
     if ss == 0.0:

@@ -28,6 +28,7 @@ class Message:
     sub_max: Key  # largest key in my primary subtree
     gmax: Key  # the global maximum, flooded down from the root
     on_path: bool
+    fparent: int  # feedback parent: my path successor, NONE off the path
     # handshake
     requesting: bool  # my parent may change soon: do not build on it
     request_to: int = NONE
@@ -35,4 +36,3 @@ class Message:
     request_id: int = 0
     accept_to: int = NONE
     accept_id: int = 0
-    far_wish: int = NONE  # partner I want but cannot see: my parent should go nearer it

@@ -40,7 +40,8 @@ class RobotParams:
     handshake_timeout: int = 8  # rounds a request waits for an acceptance
     neighbour_timeout: int = 30  # rounds of silence after which a neighbour is gone
     link_margin: float = 0.5  # safety kept inside comm_range on tree edges
-    standoff_extra: float = 0.4  # branch robots stop this far beyond touching their parent
+    standoff_extra: float = 4.0  # branch robots stop this far beyond touching their parent
+    beside: float = 3.0  # branch robots wait this far off the path's local line
 
     @property
     def safe_link(self) -> float:

@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from controllers.avoidance import FILTERS, AvoidanceFilter
-from controllers.connectivity import limit_step
+from controllers.avoidance import AvoidanceFilter, make_filter
+from controllers.connectivity import limit_step, pull_back
 from controllers.messages import Message
 from controllers.readings import Readings, RobotParams, Vec
 from controllers.sorting import SortingController
+
+STUCK_ROUNDS = 3  # a robot this long without progress is jammed
+ESCAPE_ROUNDS = 5  # and then follows the widest gap all around for this long
 
 
 @dataclass(frozen=True, slots=True)
@@ -31,10 +35,32 @@ class Robot:
     ) -> None:
         self.params = params
         self.brain = SortingController(sn, value, params, rng)
-        self.avoid = FILTERS[avoidance] if isinstance(avoidance, str) else avoidance
+        self.avoid = make_filter(avoidance) if isinstance(avoidance, str) else avoidance
+        # a filter that can also get a robot out of a jam (see ``escape``)
+        self.escape = getattr(self.avoid, "escape", None)
+        self.stuck = 0  # rounds in a row with a goal and (almost) no way toward it
+        self.escaping = 0  # rounds left in escape mode
 
     def step(self, inbox: list[Message], readings: Readings) -> Command:
         d = self.brain.step(inbox, readings)
-        f = self.avoid(d.goal_step, readings, self.params)
-        step = limit_step(f.step, d.keep, self.params.safe_link, self.params.speed)
+        p = self.params
+        avoid = self.avoid
+        if self.escaping > 0 and self.escape is not None:
+            self.escaping -= 1
+            avoid = self.escape
+        f = avoid(d.goal_step, readings, p)
+        step = limit_step(f.step, d.keep, p.safe_link, p.speed)
+        if step == (0.0, 0.0):
+            back = pull_back(list(d.keep), p.safe_link, p.speed)
+            if back is not None:  # a stretched edge: step back toward it, avoiding as ever
+                f = self.avoid(back, readings, p)
+                step = limit_step(f.step, d.keep, p.safe_link, p.speed)
+        want = math.hypot(*d.goal_step)
+        got = math.hypot(*step)
+        if want > 0.05 and got < 0.1 * want:
+            self.stuck += 1
+            if self.stuck >= STUCK_ROUNDS and self.escape is not None:
+                self.escaping, self.stuck = ESCAPE_ROUNDS, 0
+        else:
+            self.stuck = 0
         return Command(d.message, step, f.waited)

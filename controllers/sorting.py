@@ -76,7 +76,6 @@ class SortingController:
         self.quiet_until = 0
         self.switches = 0
         self.approach = NONE  # wanted partner of an operation, out of reach: go nearer
-        self.far_wish = NONE  # wanted partner out of sight: ask my parent to go nearer
 
     # ------------------------------------------------------------------ round
     def step(self, inbox: list[Message], readings: Readings) -> Decision:
@@ -190,7 +189,6 @@ class SortingController:
                 self.accepted = _Accepted(sn, m.request_id, self.round)
                 return
         self.approach = NONE
-        self.far_wish = NONE
         if self.round < self.quiet_until or self.parent == NONE:
             return
         choice = self._choose(msgs, rd)
@@ -253,25 +251,7 @@ class SortingController:
             self._reach_required = True
         if wanted:
             self.approach = wanted[0][1]
-            return None
-        for op, target in self._wishes(msgs):
-            if op in ANCESTOR_OPS:
-                self.far_wish = target
-            else:
-                self.approach = self.parent  # the partner is a child of my parent
-            break
         return None
-
-    def _wishes(self, msgs: dict[int, Message]) -> list[tuple[int, int]]:
-        """Operations I would do if my parent's relatives were in sight (as its message says)."""
-        pm = self._peer(self.parent, msgs)
-        if pm is None or not pm.on_path or pm.parent == NONE:
-            return []
-        if pm.parent in msgs:
-            return []  # in sight: handled by the reach rules
-        if (self.on_path and pm.key > self.key) or (not self.on_path and self.key < pm.key):
-            return [(NAV_MIN if not self.on_path else DELETE, pm.parent)]
-        return []
 
     def _valid(self, op: int, target: int, msgs: dict[int, Message], rd: Readings) -> bool:
         return (op, target) in self._candidates(msgs, rd)
@@ -304,12 +284,6 @@ class SortingController:
         if pp is None:
             return (0.0, 0.0), keep
         target = self.approach
-        if target == NONE and self.parent in nb:
-            for c in self.children:
-                cm = self.heard[c][0]
-                if cm.far_wish == self.parent:
-                    target = self.parent  # a child cannot see my parent: bring it closer
-                    break
         if target != NONE and target in nb:
             pp = nb[target]
             d = math.hypot(*pp)
@@ -320,15 +294,32 @@ class SortingController:
                 return (0.0, 0.0), keep
             gx, gy = (pp[0] + fp[0]) / 2, (pp[1] + fp[1]) / 2
         else:
-            d = math.hypot(*pp)
-            stop = 2 * self.p.radius + self.p.clearance + self.p.standoff_extra
-            if d <= stop:
-                return (0.0, 0.0), keep
-            gx, gy = pp[0] / d * (d - stop), pp[1] / d * (d - stop)
+            gx, gy = self._beside_parent(pp, nb)
         n = math.hypot(gx, gy)
         if n > self.p.speed:
             gx, gy = gx / n * self.p.speed, gy / n * self.p.speed
         return (gx, gy), keep
+
+    def _beside_parent(self, pp: Vec, nb: dict[int, Vec]) -> Vec:
+        """A branch robot waits beside its parent, off the local line of the path, so that
+        path robots do not have to pass it; without that line, short of the parent."""
+        pm = self.heard[self.parent][0]
+        ends = [nb.get(pm.parent), nb.get(pm.fparent)] if pm.on_path else []
+        if len(ends) == 2 and ends[0] is not None and ends[1] is not None:
+            (ax, ay), (bx, by) = ends
+            lx, ly = bx - ax, by - ay
+            norm = math.hypot(lx, ly)
+            if norm > 1e-9:
+                nx, ny = -ly / norm, lx / norm
+                if nx * -pp[0] + ny * -pp[1] < 0:  # stay on the side I am on
+                    nx, ny = -nx, -ny
+                off = self.p.beside
+                return pp[0] + nx * off, pp[1] + ny * off
+        d = math.hypot(*pp)
+        stop = 2 * self.p.radius + self.p.clearance + self.p.standoff_extra
+        if d <= stop:
+            return (0.0, 0.0)
+        return pp[0] / d * (d - stop), pp[1] / d * (d - stop)
 
     # ---------------------------------------------------------------- message
     def _message(self) -> Message:
@@ -344,11 +335,11 @@ class SortingController:
             sub_max=self.sub_max,
             gmax=self.gmax,
             on_path=self.on_path,
+            fparent=self.fparent,
             requesting=req is not None,
             request_to=req.target if req else NONE,
             request_op=req.op if req else 0,
             request_id=req.rid if req else 0,
             accept_to=acc.child if acc else NONE,
             accept_id=acc.rid if acc else 0,
-            far_wish=self.far_wish,
         )

@@ -10,4 +10,4 @@ robots:
   comm_range: 25.0
   sense_range: 5.0
 avoidance:
-  method: none
+  method: fgm

@@ -85,3 +85,27 @@ def main(sizes: list[int], rounds: int) -> int:
             f"{bare:>18.2f} {per / bare:>6.1f} {nbrs:>10.1f}"
         )
     return 0
+
+
+def render_cost(rounds: int = 1000, every: int = 5) -> int:
+    """Wall time of paper-60 for ``rounds`` rounds, without and with a GIF (every ``every``)."""
+    import tempfile
+    from pathlib import Path
+
+    from render.gif import Recorder
+
+    s = sc.load("scenarios/paper-60.yaml").with_overrides(**{"stop.max_rounds": rounds})
+    t0 = time.perf_counter()
+    plain = Simulation(s).run(max_rounds=rounds)
+    bare = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    sim = Simulation(s)
+    rec = Recorder(sim, every=every)
+    drawn = sim.run(max_rounds=rounds, on_round=rec)
+    rec.finish(sim)
+    with tempfile.TemporaryDirectory() as d:
+        rec.write_gif(Path(d) / "bench.gif")
+    with_gif = time.perf_counter() - t0
+    print(f"paper-60, {plain.rounds} rounds (run again: {drawn.rounds}), a frame every {every}:")
+    print(f"  without GIF {bare:.2f} s, with GIF {with_gif:.2f} s, ratio {with_gif / bare:.2f}")
+    return 0

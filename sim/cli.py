@@ -22,6 +22,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("scenario")
     run.add_argument("--out", help="write the result JSON here")
     run.add_argument("--gif", help="write an animated GIF here")
+    run.add_argument("--gif-every", type=int, default=5, help="a frame every K rounds")
+    run.add_argument("--gif-size", type=int, default=480, help="frame width in pixels")
+    run.add_argument("--png", help="write the final frame here")
     run.add_argument("--seed", type=int)
     run.add_argument("--avoidance", choices=["none", "fgm"])
     run.add_argument("--max-rounds", type=int)
@@ -30,6 +33,17 @@ def _parser() -> argparse.ArgumentParser:
     bench = sub.add_parser("bench", help="measure per-round cost against bare pymunk")
     bench.add_argument("--sizes", default="60,250,1000")
     bench.add_argument("--rounds", type=int, default=100)
+    bench.add_argument(
+        "--render", action="store_true", help="instead: the cost of a GIF on paper-60, 1000 rounds"
+    )
+    t1 = sub.add_parser("table1", help="the paper's Table 1 with our numbers beside it")
+    t1.add_argument("--seeds", type=int, default=10, help="seeds 0..N-1 per scenario and mode")
+    t1.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    pl = sub.add_parser("plot", help="rounds and contacts vs number of robots, from results")
+    pl.add_argument("results", nargs="+", help="result JSON files or folders of them")
+    pl.add_argument("--out", default="out/plots", help="folder for the PNG files")
+    reg = sub.add_parser("regress", help="collision-count regression runs (see sim/regress.py)")
+    reg.add_argument("--write", help="write the table here instead of printing it")
     return p
 
 
@@ -90,11 +104,25 @@ def cmd_run(args: argparse.Namespace) -> int:
     sim = Simulation(s, source=args.scenario)
     for w in sim.warnings:
         print(f"warning: {args.scenario}: {w}", file=sys.stderr)
+    if args.gif_every < 1 or args.gif_size < 32:
+        key = "--gif-every" if args.gif_every < 1 else "--gif-size"
+        raise ScenarioError(args.scenario, "must be >= 1 (size >= 32)", key)
+    recorder = None
+    if args.gif or args.png:
+        from render.gif import Recorder
+
+        recorder = Recorder(sim, args.gif_every, args.gif_size, keep_frames=bool(args.gif))
     stop = _Interrupt()
     stop.install()
-    result = sim.run(should_stop=lambda: stop.signum is not None)
+    result = sim.run(should_stop=lambda: stop.signum is not None, on_round=recorder)
     if args.out:
         write_atomic(args.out, result.to_json() + "\n")
+    if recorder is not None:
+        recorder.finish(sim)
+        if args.gif:
+            recorder.write_gif(args.gif)
+        if args.png:
+            recorder.write_png(args.png)
     print(summary(result))
     if stop.signum is not None:
         return 128 + stop.signum
@@ -122,8 +150,29 @@ def main(argv: Sequence[str] | None = None) -> int:
             return cmd_validate(args)
         if args.command == "bench":
             from sim.bench import main as bench_main
+            from sim.bench import render_cost
 
+            if args.render:
+                return render_cost()
             return bench_main([int(x) for x in args.sizes.split(",")], args.rounds)
+        if args.command == "table1":
+            from sim.table1 import main as table1_main
+
+            return table1_main(args.seeds, args.workers)
+        if args.command == "plot":
+            from render.plots import plot
+
+            try:
+                for path in plot(args.results, args.out):
+                    print(path)
+            except (ValueError, OSError, KeyError) as exc:
+                print(f"error: {' '.join(args.results)}: {exc}", file=sys.stderr)
+                return EXIT_BAD_INPUT
+            return 0
+        if args.command == "regress":
+            from sim.regress import main as regress_main
+
+            return regress_main(args.write)
     except ScenarioError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT

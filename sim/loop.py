@@ -2,16 +2,19 @@
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+from controllers.avoidance import make_filter
 from controllers.messages import NONE
-from controllers.readings import RobotParams
+from controllers.readings import RobotParams, Segment
 from controllers.robot import Robot
-from sim import metrics
+from sim import metrics, obstacles
+from sim.bus import Bus
 from sim.placement import line_length_needed, make_layout, minmax_distance
 from sim.result import Result, RobotState
 from sim.scenario import Scenario
@@ -52,8 +55,9 @@ class Simulation:
                 self.world.add_circle_obstacle(ob.circle.center, ob.circle.radius)
             else:
                 self.world.add_polygon_obstacle(ob.polygon)
-        from sim.bus import Bus
-
+        av = s.avoidance
+        self.avoidance = make_filter(av.method, av.alpha, av.beta, av.fov_deg, av.margin)
+        self._segments = obstacles.segments(s)
         self.bus = Bus(s.bus.drop, s.bus.delay, bus_rng)
         self.robots: dict[int, Robot] = {}
         self.values: dict[int, float] = {}
@@ -92,7 +96,7 @@ class Simulation:
 
     def _add(self, rid: int, value: float, pos, heading: float) -> None:
         rng = np.random.default_rng([self.scenario.seed, rid, 1])
-        self.robots[rid] = Robot(rid, value, self.params, self.scenario.avoidance.method, rng)
+        self.robots[rid] = Robot(rid, value, self.params, self.avoidance, rng)
         self.values[rid] = value
         self.world.add_robot(rid, pos, heading)
 
@@ -157,6 +161,7 @@ class Simulation:
             p.sense_range,
             self.scenario.sensing.noise,
             self._sense_rng,
+            self._sense_walls(pos, heads),
         )
         t1 = clock()
         cmds = [
@@ -188,6 +193,20 @@ class Simulation:
         tm["physics"] += t4 - t3
         tm["metrics"] += clock() - t4
         return info
+
+    def _sense_walls(self, pos: np.ndarray, heads: np.ndarray) -> list[list[Segment]]:
+        """Boundary and obstacle edges within sense range, in each robot's own frame."""
+        segs = self._segments
+        near = obstacles.distance_to_segments(pos, segs) <= self.params.sense_range
+        out: list[list[Segment]] = [[] for _ in range(len(pos))]
+        for i, j in zip(*np.nonzero(near), strict=True):
+            c, s = math.cos(-heads[i]), math.sin(-heads[i])
+            ends = []
+            for x, y in ((segs[j, 0], segs[j, 1]), (segs[j, 2], segs[j, 3])):
+                dx, dy = x - pos[i, 0], y - pos[i, 1]
+                ends.append((c * dx - s * dy, s * dx + c * dy))
+            out[i].append(Segment(ends[0], ends[1]))
+        return out
 
     def _measure(self, ids: list[int], pos: np.ndarray, moved: np.ndarray) -> RoundInfo:
         brains = [self.robots[rid].brain for rid in ids]

@@ -10,6 +10,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from sim.errors import ScenarioError
+from sim.obstacles import clearance_ok
 from sim.scenario import Scenario
 
 MAX_TRIES = 2000
@@ -42,17 +43,17 @@ def minmax_distance(values: np.ndarray, ids: np.ndarray, positions: np.ndarray) 
     return float(np.linalg.norm(positions[order[-1]] - positions[order[0]]))
 
 
-def _random_positions(
-    rng: np.random.Generator, n: int, size: tuple[float, float], radius: float, gap: float
-) -> np.ndarray | None:
-    """Uniform non-overlapping discs, by rejection in batches."""
-    w, h = size
+def _random_positions(rng: np.random.Generator, s: Scenario) -> np.ndarray | None:
+    """Uniform discs clear of each other and of obstacles, by rejection in batches."""
+    n, radius, gap = s.n, s.robots.radius, s.avoidance.margin
+    w, h = s.world.size
     lo = np.array([radius, radius])
     hi = np.array([w - radius, h - radius])
     pts = np.empty((0, 2))
     min_d = 2 * radius + gap
     for _ in range(200):
         cand = rng.uniform(lo, hi, size=(max(16, 2 * (n - len(pts))), 2))
+        cand = cand[clearance_ok(cand, s, gap)]
         for c in cand:
             if len(pts) and np.min(np.sum((pts - c) ** 2, axis=1)) < min_d**2:
                 continue
@@ -68,6 +69,12 @@ def make_layout(s: Scenario, rng: np.random.Generator, source: str = "scenario")
         ids = np.array([rb.id for rb in r.list], dtype=int)
         values = np.array([rb.value for rb in r.list], dtype=float)
         pos = np.array([rb.position for rb in r.list], dtype=float)
+        clear = clearance_ok(pos, s, 0.0)
+        if not clear.all():
+            i = int(np.argmin(clear))
+            raise ScenarioError(
+                source, f"robot {r.list[i].id} overlaps an obstacle", f"robots.list[{i}].position"
+            )
         groups = components(pos, r.comm_range)
         if len(groups) > 1:
             raise ScenarioError(
@@ -82,7 +89,7 @@ def make_layout(s: Scenario, rng: np.random.Generator, source: str = "scenario")
     need = line_length_needed(n, r.radius, s.avoidance.margin) if r.fit_line else 0.0
     failures = {"overlap": 0, "connected": 0, "fit_line": 0}
     for _ in range(MAX_TRIES):
-        pos = _random_positions(rng, n, s.world.size, r.radius, s.avoidance.margin)
+        pos = _random_positions(rng, s)
         if pos is None:
             failures["overlap"] += 1
             continue

@@ -8,7 +8,7 @@ from sim.bus import Bus
 
 def _msg(sn):
     k = (float(sn), sn)
-    return Message(sn, k, k, 0, -1, False, False, k, k, False, False)
+    return Message(sn, k, k, 0, -1, False, False, k, k, False, -1, False)
 
 
 def test_delivery_drop_and_delay():

@@ -1,0 +1,73 @@
+"""Static obstacle geometry: the boundary wall, polygons, circles; as segments for sensing."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sim.scenario import Scenario
+
+CIRCLE_SIDES = 48
+
+
+def circle_polygon(center, radius: float, sides: int = CIRCLE_SIDES) -> list[tuple[float, float]]:
+    """A polygon circumscribing the circle, so sensing it errs on the safe side."""
+    r = radius / math.cos(math.pi / sides)
+    cx, cy = center
+    return [
+        (cx + r * math.cos(2 * math.pi * k / sides), cy + r * math.sin(2 * math.pi * k / sides))
+        for k in range(sides)
+    ]
+
+
+def polygons(s: Scenario) -> list[list[tuple[float, float]]]:
+    out = []
+    for ob in s.obstacles:
+        if ob.circle is not None:
+            out.append(circle_polygon(ob.circle.center, ob.circle.radius))
+        else:
+            out.append([tuple(p) for p in ob.polygon])
+    return out
+
+
+def segments(s: Scenario) -> np.ndarray:
+    """(m, 4) array of x1, y1, x2, y2: the boundary wall and every obstacle edge."""
+    w, h = s.world.size
+    rows = [(0, 0, w, 0), (w, 0, w, h), (w, h, 0, h), (0, h, 0, 0)]
+    for poly in polygons(s):
+        for a, b in zip(poly, poly[1:] + poly[:1], strict=True):
+            rows.append((a[0], a[1], b[0], b[1]))
+    return np.array(rows, dtype=float)
+
+
+def distance_to_segments(points: np.ndarray, segs: np.ndarray) -> np.ndarray:
+    """(n, m) distances from each point to each segment."""
+    a = segs[None, :, 0:2]
+    ab = segs[None, :, 2:4] - a
+    ap = points[:, None, :] - a
+    t = np.clip(np.sum(ap * ab, axis=2) / np.maximum(np.sum(ab * ab, axis=2), 1e-12), 0, 1)
+    closest = a + t[..., None] * ab
+    return np.hypot(*(points[:, None, :] - closest).transpose(2, 0, 1))
+
+
+def inside_any(points: np.ndarray, s: Scenario) -> np.ndarray:
+    """Whether each point lies inside an obstacle (polygons are convex pieces)."""
+    inside = np.zeros(len(points), dtype=bool)
+    for poly in polygons(s):
+        p = np.array(poly)
+        edge = np.roll(p, -1, axis=0) - p
+        rel = points[:, None, :] - p[None, :, :]
+        cross = edge[None, :, 0] * rel[..., 1] - edge[None, :, 1] * rel[..., 0]
+        inside |= np.all(cross >= 0, axis=1) | np.all(cross <= 0, axis=1)
+    return inside
+
+
+def clearance_ok(points: np.ndarray, s: Scenario, gap: float) -> np.ndarray:
+    """Discs centred at ``points`` stay ``gap`` clear of every obstacle (the wall is checked
+    by placement bounds)."""
+    if not s.obstacles:
+        return np.ones(len(points), dtype=bool)
+    segs = segments(s)[4:]
+    near = distance_to_segments(points, segs).min(axis=1) >= s.robots.radius + gap
+    return near & ~inside_any(points, s)

@@ -1,0 +1,52 @@
+"""Collision-count regression table: fixed (scenario, seed, avoidance) runs and their counts.
+
+Regenerate the checked-in table with
+``swarmorder regress --write tests/regression/contacts.json`` after a deliberate change.
+"""
+
+from __future__ import annotations
+
+import json
+from concurrent.futures import ProcessPoolExecutor
+
+from sim import scenario as sc
+from sim.loop import run
+from sim.result import write_atomic
+
+CASES: list[tuple[str, int, str]] = (
+    [("paper-15", s, a) for s in range(5) for a in ("none", "fgm")]
+    + [("paper-30", s, a) for s in range(3) for a in ("none", "fgm")]
+    + [("obstacle-disc", 0, "fgm"), ("obstacle-concave", 0, "fgm")]
+)
+ROUNDS_TOLERANCE = 0.10  # rounds may drift this much (relative) before the test fails
+
+
+def measure(case: tuple[str, int, str]) -> dict:
+    name, seed, avoidance = case
+    s = sc.load(f"scenarios/{name}.yaml").with_overrides(
+        seed=seed, **{"avoidance.method": avoidance}
+    )
+    r = run(s)
+    return {
+        "scenario": name,
+        "seed": seed,
+        "avoidance": avoidance,
+        "converged": r.converged,
+        "rounds": r.rounds,
+        "contacts": r.contacts,
+    }
+
+
+def measure_all(workers: int | None = None) -> list[dict]:
+    with ProcessPoolExecutor(workers) as pool:
+        return list(pool.map(measure, CASES))
+
+
+def main(write: str | None) -> int:
+    rows = measure_all()
+    text = json.dumps(rows, indent=1) + "\n"
+    if write:
+        write_atomic(write, text)
+    else:
+        print(text, end="")
+    return 0

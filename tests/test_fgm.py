@@ -1,0 +1,114 @@
+"""Follow-the-gap geometry (SPEC §5), including property-based checks."""
+
+import math
+
+import numpy as np
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+from controllers.fgm import FollowTheGap, gap_centre, max_safe_length, sensed_obstacles
+from controllers.readings import Readings, RobotParams, Segment
+
+P = RobotParams()
+FGM = FollowTheGap()
+R = 2 * P.radius + FGM.margin
+
+coord = st.floats(-5, 5, allow_nan=False)
+discs = st.lists(st.tuples(coord, coord), max_size=8)
+steps = st.tuples(st.floats(-1, 1, allow_nan=False), st.floats(-1, 1, allow_nan=False))
+
+
+def _readings(ds):
+    arr = np.array(ds, dtype=float).reshape(-1, 2)
+    arr = arr[np.hypot(arr[:, 0], arr[:, 1]) <= P.sense_range]
+    return Readings({}, arr)
+
+
+def _enters(step, ds):
+    """Does the straight move from 0 to ``step`` come within R of any disc centre?"""
+    sx, sy = step
+    ss = sx * sx + sy * sy
+    for x, y in ds:
+        t = 0.0 if ss == 0 else max(0.0, min(1.0, (x * sx + y * sy) / ss))
+        if math.hypot(x - t * sx, y - t * sy) < R - 1e-7:
+            return True
+    return False
+
+
+@settings(max_examples=300, deadline=None)
+@given(ds=discs, step=steps)
+def test_step_never_enters_an_inflated_disc(ds, step):
+    ds = [d for d in ds if math.hypot(*d) >= R]  # start outside every inflated disc
+    out = FGM(step, _readings(ds), P).step
+    assert not _enters(out, [d for d in ds if math.hypot(*d) <= P.sense_range])
+    assert math.hypot(*out) <= math.hypot(*step) + 1e-9
+
+
+@settings(max_examples=300, deadline=None)
+@given(ds=discs, step=steps)
+def test_two_robots_that_both_obey_never_touch(ds, step):
+    # the reciprocal rule: each claims at most half of the free gap toward the other
+    ds = [d for d in ds if R <= math.hypot(*d) <= P.sense_range]
+    assume(ds)
+    out = np.array(FGM(step, _readings(ds), P).step)
+    for d in ds:
+        other = np.array(d)
+        rel = FGM(tuple(-other / np.linalg.norm(other)), _readings([tuple(-other)]), P).step
+        assert np.linalg.norm(other + np.array(rel) - out) >= R - 1e-7
+
+
+@settings(max_examples=200, deadline=None)
+@given(ds=discs, step=steps)
+def test_a_free_straight_step_is_returned_unchanged(ds, step):
+    rd = _readings(ds)
+    obs = sensed_obstacles(rd, P, FGM.margin)
+    length = math.hypot(*step)
+    assume(length > 1e-6)
+    heading = math.atan2(step[1], step[0])
+    assume(max_safe_length(heading, length, obs) >= length)
+    assert FGM(step, rd, P).step == step
+
+
+@settings(max_examples=200, deadline=None)
+@given(ds=discs, length=st.floats(0.1, 1.0))
+def test_mirrored_configuration_gives_mirrored_heading(ds, length):
+    # goal along +x; mirror every disc about the x axis: the step mirrors too.
+    # A configuration that is its own mirror image has tied gaps: no mirror to expect.
+    assume(all(abs(y) > 1e-6 for _, y in ds))
+    a = FGM((length, 0.0), _readings(ds), P)
+    b = FGM((length, 0.0), _readings([(x, -y) for x, y in ds]), P)
+    assert a.waited == b.waited
+    assert math.isclose(a.step[0], b.step[0], abs_tol=1e-7)
+    assert math.isclose(a.step[1], -b.step[1], abs_tol=1e-7)
+
+
+def test_no_gap_gives_zero_step_and_a_wait():
+    ring = [(1.2 * math.cos(a), 1.2 * math.sin(a)) for a in np.linspace(0, 2 * math.pi, 12, False)]
+    f = FGM((1.0, 0.0), _readings(ring), P)
+    assert f.step == (0.0, 0.0) and f.waited
+
+
+def test_blocked_goal_is_passed_on_the_side_of_the_wider_gap():
+    # a disc straight ahead and one to the left: the robot turns right (negative angle)
+    f = FGM((1.0, 0.0), _readings([(1.5, 0.0), (1.0, 1.4)]), P)
+    assert f.step[1] < 0 and not f.waited
+
+
+def test_gap_centre_formula_is_the_chord_midpoint_bearing():
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        a1, a2 = -rng.uniform(0.01, 1.5), rng.uniform(0.01, 1.5)
+        d1, d2 = rng.uniform(0.5, 5, 2)
+        mid = (
+            d1 * np.array([math.cos(a1), math.sin(a1)])
+            + d2 * np.array([math.cos(a2), math.sin(a2)])
+        ) / 2
+        assert math.isclose(gap_centre(a1, d1, a2, d2), math.atan2(mid[1], mid[0]), abs_tol=1e-9)
+        assert math.isclose(gap_centre(a2, d2, a1, d1), math.atan2(mid[1], mid[0]), abs_tol=1e-9)
+    assert gap_centre(0.2, 1.0, 0.6, 3.0) == 0.4  # same side: the mean (paper's eq. 1)
+
+
+def test_walls_are_avoided():
+    wall = Segment((1.0, -5.0), (1.0, 5.0))  # a wall 1 unit ahead, across the goal
+    f = FGM((1.0, 0.0), Readings({}, np.empty((0, 2)), (wall,)), P)
+    assert f.step[0] <= 1.0 - (P.radius + FGM.margin) + 1e-6
