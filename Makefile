@@ -15,7 +15,7 @@ $(STAMP): pyproject.toml
 
 demo: venv
 	mkdir -p out
-	$(BIN)/swarmorder run scenarios/paper-30.yaml --out out/paper-30.json
+	$(BIN)/swarmorder run scenarios/paper-30.yaml --out out/paper-30.json --gif out/paper-30.gif
 
 test: venv
 	$(BIN)/ruff check .
