@@ -26,7 +26,9 @@ def load_results(paths: list[str | Path]) -> list[dict]:
         files = sorted(p.glob("**/*.json")) if p.is_dir() else [p]
         for f in files:
             d = json.loads(f.read_text())
-            out.extend(d if isinstance(d, list) else [d])
+            for item in d if isinstance(d, list) else [d]:
+                if item.get("status") != "failed":
+                    out.append(item.get("result", item))  # sweep records wrap their result
     return [r for r in out if "rounds" in r and "n" in r]
 
 

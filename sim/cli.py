@@ -39,6 +39,15 @@ def _parser() -> argparse.ArgumentParser:
     t1 = sub.add_parser("table1", help="the paper's Table 1 with our numbers beside it")
     t1.add_argument("--seeds", type=int, default=10, help="seeds 0..N-1 per scenario and mode")
     t1.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    t1.add_argument("--out", default="out/table1", help="folder for the runs, table and plots")
+    t1.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler")
+    sw = sub.add_parser("sweep", help="seeded runs on a process pool or a Dask cluster")
+    sw.add_argument("scenarios", nargs="+")
+    sw.add_argument("--seeds", default="0:10", help="A:B is seeds A..B-1")
+    sw.add_argument("--avoidance", default="none,fgm", help="comma-separated methods")
+    sw.add_argument("--out", required=True, help="folder: runs/*.json and results.csv")
+    sw.add_argument("--workers", type=int, default=None)
+    sw.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler")
     pl = sub.add_parser("plot", help="rounds and contacts vs number of robots, from results")
     pl.add_argument("results", nargs="+", help="result JSON files or folders of them")
     pl.add_argument("--out", default="out/plots", help="folder for the PNG files")
@@ -158,7 +167,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "table1":
             from sim.table1 import main as table1_main
 
-            return table1_main(args.seeds, args.workers)
+            return table1_main(args.seeds, args.workers, args.out, args.scheduler)
+        if args.command == "sweep":
+            from sim.sweep import main as sweep_main
+
+            return sweep_main(
+                args.scenarios, args.seeds, args.avoidance, args.out, args.workers, args.scheduler
+            )
         if args.command == "plot":
             from render.plots import plot
 

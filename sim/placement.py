@@ -87,6 +87,13 @@ def make_layout(s: Scenario, rng: np.random.Generator, source: str = "scenario")
     n = s.n
     ids = np.arange(n)
     need = line_length_needed(n, r.radius, s.avoidance.margin) if r.fit_line else 0.0
+    w, h = s.world.size
+    if need > np.hypot(w - 2 * r.radius, h - 2 * r.radius):
+        raise ScenarioError(
+            source,
+            f"fit_line needs a min-max distance of {need:.1f}, longer than the world's diagonal",
+            "robots.fit_line",
+        )
     failures = {"overlap": 0, "connected": 0, "fit_line": 0}
     for _ in range(MAX_TRIES):
         pos = _random_positions(rng, s)

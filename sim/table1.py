@@ -1,18 +1,17 @@
 """``swarmorder table1``: the paper's Table 1 with our numbers beside it.
 
 Three modes per paper scenario: point robots without avoidance (the paper's baseline),
-solid discs without avoidance, solid discs with follow-the-gap. Runs go to a local
-process pool; each run is independent and seeded.
+solid discs without avoidance, solid discs with follow-the-gap. The runs go through the
+sweep (``sim.sweep``), so they are kept in ``--out`` and a second call only adds the rest.
 """
 
 from __future__ import annotations
 
 import statistics
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from pathlib import Path
 
-from sim import scenario as sc
-from sim.loop import run
+from sim.sweep import Job, Store, executor, run_jobs
 
 PAPER = {15: (132, 138), 30: (155, 230), 45: (174, 1252), 60: (196, 2960)}
 MODES = {
@@ -33,13 +32,33 @@ class Row:
     lower_bound: int
 
 
-def one(job: tuple[int, str, int]) -> Row:
-    n, mode, seed = job
-    s = sc.load(f"scenarios/paper-{n}.yaml").with_overrides(seed=seed, **MODES[mode])
-    r = run(s)
-    return Row(
-        n, mode, seed, r.converged, r.rounds, r.contacts["robot_robot"], r.lower_bound_rounds
-    )
+def jobs(sizes: list[int], seeds: int) -> list[Job]:
+    out = []
+    for n in sizes:
+        f = f"scenarios/paper-{n}.yaml"
+        for seed in range(seeds):
+            out += [Job(f, seed, "none", solid=False), Job(f, seed, "none", solid=True)]
+            out.append(Job(f, seed, "fgm", solid=True))
+    return out
+
+
+def mode_of(result: dict) -> str:
+    if result["avoidance"] == "fgm":
+        return "fgm"
+    return "solid" if result["solid"] else "point"
+
+
+def rows_of(records: list[dict]) -> list[Row]:
+    rows = []
+    for rec in records:
+        if rec["status"] != "ok":
+            continue
+        r = rec["result"]
+        rows.append(
+            Row(r["n"], mode_of(r), r["seed"], r["converged"], r["rounds"],
+                r["contacts"]["robot_robot"], r["lower_bound_rounds"])
+        )  # fmt: skip
+    return rows
 
 
 def _ms(xs: list[float]) -> str:
@@ -79,10 +98,19 @@ def table(rows: list[Row], seeds: int) -> str:
     return "\n".join(lines)
 
 
-def main(seeds: int, workers: int | None, sizes: list[int] | None = None) -> int:
-    sizes = sizes or list(PAPER)
-    jobs = [(n, m, s) for n in sizes for m in MODES for s in range(seeds)]
-    with ProcessPoolExecutor(workers) as pool:
-        rows = list(pool.map(one, jobs))
-    print(table(rows, seeds))
+def main(
+    seeds: int, workers: int | None, out: str = "out/table1", scheduler: str | None = None
+) -> int:
+    wanted = jobs(list(PAPER), seeds)
+    with executor(workers, scheduler) as pool:
+        counts = run_jobs(wanted, out, pool)
+    keys = {j.key for j in wanted}
+    records = [r for r in Store(out).records() if r["key"] in keys]
+    print(table(rows_of(records), seeds))
+    if counts["failed"]:
+        print(f"\n{counts['failed']} runs failed; see {Path(out) / 'results.csv'}")
+    from render.plots import plot
+
+    for path in plot([Path(out) / "runs"], out):
+        print(f"plot: {path}")
     return 0

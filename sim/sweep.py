@@ -1,0 +1,202 @@
+"""Seeded sweeps: every (scenario, seed, avoidance) is one independent run.
+
+One code path for both executors: a local process pool, or a Dask cluster through
+``distributed.Client.get_executor()`` (a ``concurrent.futures.Executor``). Each finished run
+is written at once and atomically (``runs/<key>.json``), and the results table
+(``results.csv``) is rewritten from them by rename, so a sweep killed at any moment keeps
+every finished run, and running it again does only the rest.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import traceback
+from collections.abc import Iterable
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+
+from sim import scenario as sc
+from sim.errors import ScenarioError
+from sim.result import write_atomic
+
+COLUMNS = [
+    "key", "scenario", "file", "seed", "avoidance", "status", "n", "solid", "converged",
+    "rounds", "sorted_round", "robot_robot", "robot_obstacle", "min_clearance", "waits",
+    "tree_breaks", "disconnections", "lower_bound_rounds", "error",
+]  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Job:
+    file: str
+    seed: int
+    avoidance: str
+    solid: bool | None = None  # None: as the scenario says
+
+    @property
+    def key(self) -> str:
+        point = "__point" if self.solid is False else ""
+        return f"{Path(self.file).stem}__s{self.seed}__{self.avoidance}{point}"
+
+    def scenario(self) -> sc.Scenario:
+        over: dict[str, object] = {"seed": self.seed, "avoidance.method": self.avoidance}
+        if self.solid is not None:
+            over["physics.solid"] = self.solid
+        return sc.load(self.file).with_overrides(**over)
+
+
+def run_job(job: Job) -> dict:
+    """Run one job; never raises: a crash comes back as a failure record."""
+    try:
+        from sim.loop import run
+
+        result = run(job.scenario()).to_dict()
+        return {"key": job.key, "file": job.file, "status": "ok", "result": result}
+    except Exception as exc:  # a failed run is data, not the end of the sweep
+        msg = str(exc) if isinstance(exc, ScenarioError) else f"{type(exc).__name__}: {exc}"
+        return {
+            "key": job.key, "file": job.file, "status": "failed", "seed": job.seed,
+            "avoidance": job.avoidance, "error": msg, "traceback": traceback.format_exc(),
+        }  # fmt: skip
+
+
+def row_of(record: dict) -> dict:
+    if record["status"] != "ok":
+        return {
+            "key": record["key"], "scenario": Path(record["file"]).stem, "file": record["file"],
+            "seed": record["seed"], "avoidance": record["avoidance"], "status": "failed",
+            "error": record["error"],
+        }  # fmt: skip
+    r = record["result"]
+    return {
+        "key": record["key"], "scenario": r["scenario"], "file": record["file"],
+        "seed": r["seed"], "avoidance": r["avoidance"], "status": "ok", "n": r["n"],
+        "solid": r["solid"], "converged": r["converged"], "rounds": r["rounds"],
+        "sorted_round": r["sorted_round"], "robot_robot": r["contacts"]["robot_robot"],
+        "robot_obstacle": r["contacts"]["robot_obstacle"], "min_clearance": r["min_clearance"],
+        "waits": r["waits"], "tree_breaks": r["tree_breaks"],
+        "disconnections": r["disconnections"], "lower_bound_rounds": r["lower_bound_rounds"],
+        "error": "",
+    }  # fmt: skip
+
+
+def parse_seeds(text: str) -> range:
+    """``A:B`` is seeds A..B-1; a single number N is seed N alone."""
+    try:
+        if ":" in text:
+            a, b = text.split(":")
+            seeds = range(int(a), int(b))
+        else:
+            seeds = range(int(text), int(text) + 1)
+    except ValueError:
+        raise ScenarioError("--seeds", f"expected A:B or N, got {text!r}") from None
+    if len(seeds) == 0:
+        raise ScenarioError("--seeds", f"{text!r} is empty")
+    return seeds
+
+
+class Store:
+    """The sweep's folder: one JSON per finished run, and the table built from them."""
+
+    def __init__(self, out: str | Path) -> None:
+        self.out = Path(out)
+        self.runs = self.out / "runs"
+        self.runs.mkdir(parents=True, exist_ok=True)
+
+    def done(self) -> set[str]:
+        return {p.stem for p in self.runs.glob("*.json")}
+
+    def save(self, record: dict) -> None:
+        write_atomic(self.runs / f"{record['key']}.json", json.dumps(record, indent=1) + "\n")
+
+    def records(self) -> list[dict]:
+        return [json.loads(p.read_text()) for p in sorted(self.runs.glob("*.json"))]
+
+    def write_table(self) -> Path:
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, COLUMNS, lineterminator="\n")
+        w.writeheader()
+        for rec in self.records():
+            w.writerow(row_of(rec))
+        path = self.out / "results.csv"
+        write_atomic(path, buf.getvalue())
+        return path
+
+
+@contextmanager
+def executor(workers: int | None, scheduler: str | None):
+    if scheduler:
+        from distributed import Client
+
+        with Client(scheduler) as client:
+            yield client.get_executor()
+    else:
+        with ProcessPoolExecutor(workers) as pool:
+            yield pool
+
+
+def sweep(
+    files: Iterable[str],
+    seeds: Iterable[int],
+    avoidances: Iterable[str],
+    out: str | Path,
+    pool: Executor,
+    progress: bool = True,
+) -> dict[str, int]:
+    files = list(files)
+    for f in files:
+        sc.load(f)  # bad input stops the sweep before anything runs
+    jobs = [Job(f, s, a) for f in files for s in seeds for a in avoidances]
+    return run_jobs(jobs, out, pool, progress)
+
+
+def run_jobs(jobs: list[Job], out: str | Path, pool: Executor, progress: bool = True) -> dict:
+    """Run what is not recorded yet; record each run the moment it finishes."""
+    store = Store(out)
+    have = store.done()
+    todo = [j for j in jobs if j.key not in have]
+    counts = {"total": len(jobs), "skipped": len(jobs) - len(todo), "ok": 0, "failed": 0}
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(todo), unit="run", desc="sweep")
+    futures = [pool.submit(run_job, j) for j in todo]
+    for fut in as_completed(futures):
+        rec = fut.result()
+        store.save(rec)
+        store.write_table()
+        counts[rec["status"] if rec["status"] == "ok" else "failed"] += 1
+        if bar is not None:
+            bar.update(1)
+            bar.set_postfix(failed=counts["failed"])
+    if bar is not None:
+        bar.close()
+    store.write_table()
+    return counts
+
+
+def main(
+    files: list[str],
+    seeds: str,
+    avoidance: str,
+    out: str,
+    workers: int | None,
+    scheduler: str | None,
+) -> int:
+    methods = [a.strip() for a in avoidance.split(",") if a.strip()]
+    for m in methods:
+        if m not in ("none", "fgm"):
+            raise ScenarioError("--avoidance", f"unknown method {m!r} (none, fgm)")
+    seed_range = parse_seeds(seeds)
+    with executor(workers, scheduler) as pool:
+        counts = sweep(files, seed_range, methods, out, pool)
+    print(
+        f"sweep: {counts['total']} runs, {counts['skipped']} already recorded, "
+        f"{counts['ok']} ran, {counts['failed']} failed; table: {Path(out) / 'results.csv'}"
+    )
+    return 0
