@@ -1,0 +1,16 @@
+# paper-30 with an unreliable bus (delay: 1): the handshake must neither double-attach nor
+# lose a robot, and the tree must never break.
+name: faults-delay-1
+seed: 0
+world:
+  size: [100, 100]
+robots:
+  count: 30
+  radius: 0.5
+  speed: 1.0
+  comm_range: 25.0
+  sense_range: 5.0
+avoidance:
+  method: fgm
+bus:
+ delay: 1
