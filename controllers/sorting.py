@@ -196,26 +196,27 @@ class SortingController:
             op, target = choice
             self.request = _Request(target, op, self.round, self.round)
 
-    def _in_reach(self, sn: int, rd: Readings) -> bool:
-        if not self._reach_required:
-            return sn in rd.neighbours
+    def _in_reach(self, sn: int, rd: Readings, strict: bool = True) -> bool:
+        """Close enough to switch to (``strict``), or merely a comm neighbour."""
         rel = rd.neighbours.get(sn)
-        return rel is not None and math.hypot(*rel) <= self.p.switch_range
-
-    _reach_required = True
+        if rel is None:
+            return False
+        return not strict or math.hypot(*rel) <= self.p.switch_range
 
     def _peer(self, sn: int, msgs: dict[int, Message]) -> Message | None:
         m = msgs.get(sn)
         return m if m is not None and m.go and m.root == self.root else None
 
-    def _candidates(self, msgs: dict[int, Message], rd: Readings) -> list[tuple[int, int]]:
+    def _candidates(
+        self, msgs: dict[int, Message], rd: Readings, strict: bool = True
+    ) -> list[tuple[int, int]]:
         """Operations whose conditions hold now, in order of preference, as (op, target)."""
         pm = self._peer(self.parent, msgs)
         if pm is None or not pm.on_path:
             return []
         out: list[tuple[int, int]] = []
         gm = self._peer(pm.parent, msgs) if pm.parent != NONE else None
-        grand_ok = gm is not None and gm.on_path and self._in_reach(gm.sn, rd)
+        grand_ok = gm is not None and gm.on_path and self._in_reach(gm.sn, rd, strict)
         siblings = [
             m
             for sn, m in msgs.items()
@@ -226,14 +227,14 @@ class SortingController:
                 out.append((DELETE, gm.sn))
             ins = [s for s in siblings if not s.on_path and pm.key < s.key < self.key]
             for s in sorted(ins, key=lambda m: m.key, reverse=True):
-                if self._in_reach(s.sn, rd):
+                if self._in_reach(s.sn, rd, strict):
                     out.append((INSERT, s.sn))
         else:
             if grand_ok and self.key < pm.key:
                 out.append((NAV_MIN, gm.sn))
             if self.key > pm.key:
                 for s in siblings:
-                    if s.on_path and self.key > s.key and self._in_reach(s.sn, rd):
+                    if s.on_path and self.key > s.key and self._in_reach(s.sn, rd, strict):
                         out.append((NAV_MAX, s.sn))
         return out
 
@@ -244,11 +245,7 @@ class SortingController:
                 return op, target
         # The paper assumes partners are neighbours; on a sparse path two hops can exceed
         # the range. Then walk toward the partner instead of the geometric goal.
-        self._reach_required = False
-        try:
-            wanted = self._candidates(msgs, rd)
-        finally:
-            self._reach_required = True
+        wanted = self._candidates(msgs, rd, strict=False)
         if wanted:
             self.approach = wanted[0][1]
         return None
