@@ -79,6 +79,11 @@ class Simulation:
             self.warnings.append(
                 f"min-max distance is below {need:.1f}: the robots cannot fit on one line"
             )
+        if any(e.remove for e in s.events):
+            self.warnings.append(
+                "events remove robots, but the controllers do not yet re-attach orphans or "
+                "re-elect a lost min or max: expect tree_violations after a removal"
+            )
         self.round = 0
         self.sorted_round: int | None = None
         self.election_round: int | None = None

@@ -93,3 +93,8 @@ def test_random_yaml_text_loads_or_raises_our_error(tmp_path_factory, text):
     f.write_text(text)
     with contextlib.suppress(ScenarioError):  # anything else propagates and fails
         sc.load(f)
+
+
+def test_removal_events_warn_that_recovery_is_not_there_yet():
+    doc = {"robots": {"count": 10}, "events": [{"round": 50, "remove": [3]}]}
+    assert any("re-attach" in w for w in Simulation(sc.from_dict(doc)).warnings)
