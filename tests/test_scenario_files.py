@@ -7,13 +7,17 @@ import pytest
 from sim import scenario as sc
 from sim.errors import ScenarioError
 
-SHIPPED = sorted(Path("scenarios").glob("*.yaml"))
+SHIPPED = sorted(Path("scenarios").glob("**/*.yaml"))
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
 def test_shipped_scenarios_load(path):
+    from sim.loop import Simulation
+
     s = sc.load(path)
-    assert s.name == path.stem
+    sim = Simulation(s, source=str(path))  # placement succeeds too
+    assert len(sim.robots) == s.n and sim.feasible
+    assert s.name == path.stem or s.name == f"faults-{path.stem}"
 
 
 def test_paper_scenarios_match_the_paper():
