@@ -45,10 +45,6 @@ class RobotParams:
 
     @property
     def safe_link(self) -> float:
-        """Longest tree edge a robot steps to, leaving room for the other end's step."""
+        """Longest tree edge a robot steps to, leaving room for the other end's step; also the
+        longest distance at which it takes a new parent (the link guard holds it from there)."""
         return self.comm_range - self.speed - self.link_margin
-
-    @property
-    def switch_range(self) -> float:
-        """Longest distance at which a new parent is taken: the link guard holds it from there."""
-        return self.safe_link

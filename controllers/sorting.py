@@ -201,7 +201,7 @@ class SortingController:
         rel = rd.neighbours.get(sn)
         if rel is None:
             return False
-        return not strict or math.hypot(*rel) <= self.p.switch_range
+        return not strict or math.hypot(*rel) <= self.p.safe_link
 
     def _peer(self, sn: int, msgs: dict[int, Message]) -> Message | None:
         m = msgs.get(sn)

@@ -22,6 +22,7 @@ class Recorder:
         self.frames: list[np.ndarray] = []
         self.last: np.ndarray | None = None
         self._last_round = -1
+        self._info = None  # the latest round's RoundInfo, for the caption of a final frame
         if keep_frames:
             self.frames.append(self.painter.draw())  # the start, before round 1
 
@@ -40,7 +41,7 @@ class Recorder:
     def finish(self, sim) -> None:
         """Make sure the final state is the last frame."""
         if self._last_round != sim.round:
-            self._take(sim, getattr(self, "_info", None))
+            self._take(sim, self._info)
 
     def write_gif(self, path: str | Path, fps: float = 20.0) -> None:
         durations = [1000 / fps] * (len(self.frames) - 1) + [HOLD_MS]

@@ -15,10 +15,10 @@ from sim.sweep import Job, Store, executor, run_jobs
 
 PAPER = {15: (132, 138), 30: (155, 230), 45: (174, 1252), 60: (196, 2960)}
 MODES = {
-    "point": {"physics.solid": False, "avoidance.method": "none"},
-    "solid": {"physics.solid": True, "avoidance.method": "none"},
-    "fgm": {"physics.solid": True, "avoidance.method": "fgm"},
-}
+    "point": ("none", False),
+    "solid": ("none", True),
+    "fgm": ("fgm", True),
+}  # (avoidance, solid)
 
 
 @dataclass(frozen=True)
@@ -37,8 +37,7 @@ def jobs(sizes: list[int], seeds: int) -> list[Job]:
     for n in sizes:
         f = f"scenarios/paper-{n}.yaml"
         for seed in range(seeds):
-            out += [Job(f, seed, "none", solid=False), Job(f, seed, "none", solid=True)]
-            out.append(Job(f, seed, "fgm", solid=True))
+            out += [Job(f, seed, avoidance, solid) for avoidance, solid in MODES.values()]
     return out
 
 
