@@ -36,3 +36,8 @@ class Message:
     request_id: int = 0
     accept_to: int = NONE
     accept_id: int = 0
+    # fault recovery (SPEC §4.4): only the live root advances ``seq``; a new election
+    # starts a new ``epoch``, and every message of an older epoch is ignored
+    epoch: int = 0
+    seq: int = 0  # the root's round counter, copied down the tree from parent to child
+    stale: bool = False  # my seq has not advanced for a neighbour timeout: I am cut off

@@ -76,6 +76,14 @@ class SortingController:
         self.quiet_until = 0
         self.switches = 0
         self.approach = NONE  # wanted partner of an operation, out of reach: go nearer
+        # fault recovery
+        self.epoch = 0
+        self.seq = 0
+        self.stale = False
+        self.lagging = False  # a neighbour is still in an older epoch
+        self._fresh_seq = 0
+        self._fresh_round = 0
+        self._hold = 0  # after a restart, choose no parent before this round
 
     # ------------------------------------------------------------------ round
     def step(self, inbox: list[Message], readings: Readings) -> Decision:
@@ -85,29 +93,133 @@ class SortingController:
         if self.round % 4 == 0:  # forgetting need not be exact to the round
             horizon = self.round - self.p.neighbour_timeout
             self.heard = {sn: mt for sn, mt in self.heard.items() if mt[1] >= horizon}
-        msgs = {sn: m for sn, (m, _) in self.heard.items()}
+        newest = max((m.epoch for m, _ in self.heard.values()), default=self.epoch)
+        if newest > self.epoch:
+            self._restart(newest)
+        msgs = {sn: m for sn, (m, _) in self.heard.items() if m.epoch == self.epoch}
+        self.lagging = len(msgs) < len(self.heard)
 
         if not self.go:
-            self._elect(msgs)
+            self._elect(msgs, readings)
         if self.go:
             self._feedback(msgs)
+            self._freshness(msgs, readings)
+        if self.go:
             self._handshake(msgs, readings)
             self._feedback(msgs)
             goal, keep = self._motion(readings)
         else:
-            goal, keep = (0.0, 0.0), ()
+            goal, keep = self._toward(self.approach, readings), ()
         return Decision(self._message(), goal, keep)
 
+    # ---------------------------------------------------------- fault recovery
+    def _restart(self, epoch: int) -> None:
+        """Forget the tree and join (or start) the election of ``epoch``."""
+        self.epoch = epoch
+        self.root, self.dist, self.parent = self.key, 0, NONE
+        self.stable, self.complete, self.go = 0, False, False
+        self.children = []
+        self.sub_max = self.gmax = self.key
+        self.on_path, self.fparent = False, NONE
+        self.request = self.accepted = None
+        self.approach = NONE
+        self.seq = self._fresh_seq = 0
+        self.stale = False
+        self._fresh_round = self.round
+        # I may still be coasting from my last step: a parent chosen now could end up just
+        # beyond range, so wait until I have stood still
+        self._hold = self.round + 2
+
+    def _freshness(self, msgs: dict[int, Message], rd: Readings) -> None:
+        """Only the live root advances ``seq``; a robot whose seq stands still is cut off.
+
+        A cut-off robot adopts a live neighbour whose seq is ahead of its own by more than
+        ``seq_margin``. Its own descendants cannot be that far ahead (their seq is copied
+        from it, a few rounds late at most), so adoption never closes a cycle. A robot cut
+        off for long with nobody live in reach (the min is gone) starts a new election.
+        """
+        if self.parent == NONE:
+            self.seq += 1
+        else:
+            pm = msgs.get(self.parent)
+            if pm is not None and pm.seq > self.seq:
+                self.seq = pm.seq
+        if self.seq > self._fresh_seq:
+            self._fresh_seq, self._fresh_round = self.seq, self.round
+        silent = self.round - self._fresh_round
+        self.stale = silent > self.p.neighbour_timeout
+        if not self.stale:
+            return
+        live = [
+            m
+            for m in msgs.values()
+            if m.go and not m.stale and m.root == self.root and m.seq > self.seq + self.p.seq_margin
+        ]
+        near = [
+            (math.hypot(*rd.neighbours[m.sn]), m.sn, m) for m in live if self._in_reach(m.sn, rd)
+        ]
+        if near:
+            _, _, m = min(near)
+            self._attach(m)
+        elif silent > 2 * self.p.neighbour_timeout:
+            self._restart(self.epoch + 1)
+
+    def _attach(self, m: Message) -> None:
+        self.parent, self.root, self.dist = m.sn, m.root, m.dist + 1
+        self.seq = self._fresh_seq = m.seq
+        self._fresh_round = self.round
+        self.stale = False
+        self.go = True
+        self.request = self.accepted = None
+        self.approach = NONE
+        self.switches += 1
+        self.quiet_until = self.round + 2
+
+    def _join(self, msgs: dict[int, Message], rd: Readings) -> bool:
+        """A robot that arrives after the election (all its neighbours already go) attaches
+        to the nearest live one; if it is smaller than their root, it calls a new election."""
+        if not msgs or not all(m.go for m in msgs.values()) or self.lagging:
+            return False
+        if any(self.key < m.root for m in msgs.values()):
+            self._restart(self.epoch + 1)
+            return True
+        live = [m for m in msgs.values() if not m.stale]
+        near = sorted(
+            (math.hypot(*rd.neighbours[m.sn]), m.sn) for m in live if m.sn in rd.neighbours
+        )
+        self.approach = NONE
+        for _, sn in near:
+            if self._in_reach(sn, rd):
+                self._attach(msgs[sn])
+                self.switches -= 1  # joining is not a parent change
+                return True
+        if near:
+            self.approach = near[0][1]  # out of reach: go nearer first
+        return True
+
+    def _toward(self, sn: int, rd: Readings) -> Vec:
+        rel = rd.neighbours.get(sn) if sn != NONE else None
+        if rel is None:
+            return (0.0, 0.0)
+        d = math.hypot(*rel)
+        return (rel[0] / d * self.p.speed, rel[1] / d * self.p.speed) if d > 1e-9 else (0.0, 0.0)
+
     # --------------------------------------------------------------- election
-    def _elect(self, msgs: dict[int, Message]) -> None:
+    def _elect(self, msgs: dict[int, Message], rd: Readings) -> None:
         pm = msgs.get(self.parent) if self.parent != NONE else None
         if pm is not None and pm.go and pm.root == self.root:
             self.go = True
+            return
+        if pm is None and self._join(msgs, rd):
+            return
+        if self.round < self._hold:
             return
         best = (self.key, 0, NONE)
         for sn, m in msgs.items():
             if m.go and sn != self.parent:
                 continue  # a moving tree's hop counts are no longer BFS distances
+            if sn not in rd.neighbours:
+                continue  # heard a while ago, out of range now (a re-election after moving)
             cand = (m.root, m.dist + 1, sn)
             if cand < best:
                 best = cand
@@ -119,7 +231,7 @@ class SortingController:
         self.children = [
             sn for sn, m in msgs.items() if m.parent == self.sn and m.root == self.root
         ]
-        agree = all(m.root == self.root for m in msgs.values())
+        agree = not self.lagging and all(m.root == self.root for m in msgs.values())
         self.sub_max = max([self.key, *(msgs[c].sub_max for c in self.children)])
         self.complete = (
             agree
@@ -339,4 +451,7 @@ class SortingController:
             request_id=req.rid if req else 0,
             accept_to=acc.child if acc else NONE,
             accept_id=acc.rid if acc else 0,
+            epoch=self.epoch,
+            seq=self.seq,
+            stale=self.stale,
         )

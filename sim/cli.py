@@ -44,7 +44,11 @@ def _parser() -> argparse.ArgumentParser:
     sw = sub.add_parser("sweep", help="seeded runs on a process pool or a Dask cluster")
     sw.add_argument("scenarios", nargs="+")
     sw.add_argument("--seeds", default="0:10", help="A:B is seeds A..B-1")
-    sw.add_argument("--avoidance", default="none,fgm", help="comma-separated methods")
+    sw.add_argument(
+        "--avoidance",
+        default="none,fgm",
+        help="comma-separated: none, fgm, point (no avoidance, solid: false)",
+    )
     sw.add_argument("--out", required=True, help="folder: runs/*.json and results.csv")
     sw.add_argument("--workers", type=int, default=None)
     sw.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler")

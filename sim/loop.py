@@ -15,7 +15,7 @@ from controllers.readings import RobotParams, Segment
 from controllers.robot import Robot
 from sim import metrics, obstacles
 from sim.bus import Bus
-from sim.placement import line_length_needed, make_layout, minmax_distance
+from sim.placement import components, line_length_needed, make_layout, minmax_distance
 from sim.result import Result, RobotState
 from sim.scenario import Scenario
 from sim.sensing import neighbour_pairs, read_all
@@ -79,11 +79,6 @@ class Simulation:
             self.warnings.append(
                 f"min-max distance is below {need:.1f}: the robots cannot fit on one line"
             )
-        if any(e.remove for e in s.events):
-            self.warnings.append(
-                "events remove robots, but the controllers do not yet re-attach orphans or "
-                "re-elect a lost min or max: expect tree_violations after a removal"
-            )
         self.round = 0
         self.sorted_round: int | None = None
         self.election_round: int | None = None
@@ -92,7 +87,8 @@ class Simulation:
         self.travel: dict[int, float] = dict.fromkeys(self.robots, 0.0)
         self.tree_breaks = 0
         self.disconnections = 0
-        self.tree_violations = 0
+        self.tree_violations = 0  # rounds whose parent pointers are not one tree
+        self.tree_cycles = 0  # of those, rounds with a cycle (an orphan alone is no cycle)
         self._broken: set[int] = set()
         self._was_connected = True
         self._events = sorted(s.events, key=lambda e: e.round)
@@ -120,7 +116,9 @@ class Simulation:
         while self._events and self._events[0].round <= self.round:
             ev = self._events.pop(0)
             pos = self.positions_by_id()
-            for rid in ev.remove:
+            by_key = sorted(self.robots, key=lambda rid: (self.values[rid], rid))
+            ranked = [by_key[k] for k in ev.remove_rank if -len(by_key) <= k < len(by_key)]
+            for rid in dict.fromkeys([*ev.remove, *ranked]):
                 if rid in self.robots:
                     p = pos[rid]
                     self.removed[rid] = RobotState(
@@ -129,9 +127,55 @@ class Simulation:
                     del self.robots[rid]
                     self.world.remove_robot(rid)
                     self.bus.forget(rid)
+            gone = [rid for rid in dict.fromkeys([*ev.remove, *ranked]) if rid in self.removed]
+            if gone:
+                self._warn_if_split(gone)
             for spec in ev.add:
-                self._add(spec.id, spec.value, spec.position, 0.0)
+                at = self._free_spot(np.asarray(spec.position, dtype=float))
+                if not np.allclose(at, spec.position):
+                    self.warnings.append(
+                        f"round {self.round}: robot {spec.id} added at "
+                        f"({at[0]:.2f}, {at[1]:.2f}), the nearest free spot to "
+                        f"({spec.position[0]:g}, {spec.position[1]:g})"
+                    )
+                heading = float(
+                    np.random.default_rng([self.scenario.seed, spec.id, 2]).uniform(
+                        -math.pi, math.pi
+                    )
+                )
+                self._add(spec.id, spec.value, at, heading)
                 self.travel.setdefault(spec.id, 0.0)
+
+    def _warn_if_split(self, gone: list[int]) -> None:
+        """A removal that cuts the communication graph leaves groups no algorithm can join."""
+        sizes = components(self.world.positions(), self.params.comm_range)
+        if len(sizes) > 1:
+            self.warnings.append(
+                f"round {self.round}: removing {gone} splits the communication graph into "
+                f"groups of {', '.join(map(str, sizes))} robots"
+            )
+
+    def _free_spot(self, want: np.ndarray) -> np.ndarray:
+        """The requested point, or the nearest one on rings around it where the new disc
+        keeps the avoidance margin to every robot, obstacle and wall."""
+        s, r = self.scenario, self.params.radius
+        gap = 2 * r + s.avoidance.margin
+        w, h = s.world.size
+        pos = self.world.positions()
+        ring = np.linspace(0, 2 * math.pi, 24, endpoint=False)
+        for radius in np.arange(0.0, max(w, h), gap / 2):
+            pts = want + radius * np.column_stack([np.cos(ring), np.sin(ring)])
+            if radius == 0.0:
+                pts = want[None, :]
+            lo, hi = r + s.avoidance.margin, np.array([w, h]) - r - s.avoidance.margin
+            ok = np.all((pts >= lo) & (pts <= hi), axis=1)
+            ok &= obstacles.clearance_ok(pts, s, s.avoidance.margin)
+            if len(pos):
+                d = np.hypot(*(pts[:, None, :] - pos[None, :, :]).transpose(2, 0, 1))
+                ok &= d.min(axis=1) >= gap
+            if ok.any():
+                return pts[int(np.argmax(ok))]
+        return want
 
     # ------------------------------------------------------------------ round
     def step(self) -> RoundInfo:
@@ -222,6 +266,8 @@ class Simulation:
         keys = self.keys()
         if any(b.go for b in brains) and not metrics.is_one_tree(parents):
             self.tree_violations += 1
+            if metrics.has_cycle(parents):
+                self.tree_cycles += 1
         index = {rid: i for i, rid in enumerate(ids)}
         edges = [(index[r], index[q]) for r, q in parents.items() if q != NONE and q in index]
         broken: set[int] = set()
@@ -307,6 +353,7 @@ class Simulation:
             n=len(self.robots),
             election_round=self.election_round,
             tree_violations=self.tree_violations,
+            tree_cycles=self.tree_cycles,
             parent_switches=sum(rb.brain.switches for rb in self.robots.values()),
             interrupted=interrupted,
             warnings=list(self.warnings),

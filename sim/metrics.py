@@ -43,6 +43,21 @@ def is_one_tree(parents: dict[int, int]) -> bool:
     return True
 
 
+def has_cycle(parents: dict[int, int]) -> bool:
+    """Whether following parent pointers ever comes back to where it started."""
+    done: set[int] = set()
+    for start in parents:
+        trail: set[int] = set()
+        node = start
+        while node in parents and node not in done:
+            if node in trail:
+                return True
+            trail.add(node)
+            node = parents[node]
+        done |= trail
+    return False
+
+
 def is_sorted(path: list[int], keys: dict[int, tuple[float, int]]) -> bool:
     """Every robot on the path, path from the true min, keys ascending."""
     if len(path) != len(keys):

@@ -45,6 +45,7 @@ class Result:
     n: int = 0
     election_round: int | None = None
     tree_violations: int = 0
+    tree_cycles: int = 0
     parent_switches: int = 0
     interrupted: bool = False
     warnings: list[str] = field(default_factory=list)

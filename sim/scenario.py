@@ -107,6 +107,9 @@ class Obstacle(_Strict):
 class Event(_Strict):
     round: int = Field(ge=0)
     remove: tuple[int, ...] = ()
+    # by rank among the robots alive at that round, smallest key first: 0 is the current
+    # minimum, -1 the current maximum (for sweeps over seeds, where ids do not say which)
+    remove_rank: tuple[int, ...] = ()
     add: tuple[RobotSpec, ...] = ()
 
 
@@ -201,6 +204,7 @@ def from_dict(data: Any, source: str = "<dict>", name: str | None = None) -> Sce
         key, msg = _first_error(exc)
         raise ScenarioError(source, msg, key) from None
     _check_explicit_robots(scenario, source)
+    _check_events(scenario, source)
     return scenario
 
 
@@ -252,3 +256,42 @@ def _check_explicit_robots(s: Scenario, source: str) -> None:
                     f"robot {r.list[i].id} overlaps robot {r.list[j].id}",
                     f"robots.list[{i}].position",
                 )
+
+
+def _check_events(s: Scenario, source: str) -> None:
+    """Removed ids must exist by then, added ids must be new and inside the world."""
+    r = s.robots
+    w, h = s.world.size
+    alive = {rb.id for rb in r.list} if r.list is not None else set(range(int(r.count or 0)))
+    ever = set(alive)
+    order = sorted(range(len(s.events)), key=lambda i: s.events[i].round)
+    for i in order:
+        ev = s.events[i]
+        for rid in ev.remove:
+            if rid not in alive:
+                raise ScenarioError(
+                    source, f"no robot {rid} is alive at round {ev.round}", f"events[{i}].remove"
+                )
+            alive.discard(rid)
+        for rank in ev.remove_rank:
+            if not -len(alive) <= rank < len(alive):
+                raise ScenarioError(
+                    source,
+                    f"rank {rank} is out of range for {len(alive)} robots",
+                    f"events[{i}].remove_rank",
+                )
+        for _ in ev.remove_rank:
+            alive.pop()  # which one is known only at run time; only the count matters here
+        for j, spec in enumerate(ev.add):
+            key = f"events[{i}].add[{j}]"
+            if spec.id in ever:
+                raise ScenarioError(source, f"id {spec.id} is already taken", f"{key}.id")
+            x, y = spec.position
+            if not (r.radius <= x <= w - r.radius and r.radius <= y <= h - r.radius):
+                raise ScenarioError(
+                    source, "robot touches or is outside the wall", f"{key}.position"
+                )
+            if not math.isfinite(spec.value):
+                raise ScenarioError(source, "value must be a finite number", f"{key}.value")
+            alive.add(spec.id)
+            ever.add(spec.id)

@@ -150,8 +150,13 @@ def sweep(
     files = list(files)
     for f in files:
         sc.load(f)  # bad input stops the sweep before anything runs
-    jobs = [Job(f, s, a) for f in files for s in seeds for a in avoidances]
+    jobs = [Job(f, s, *_mode(a)) for f in files for s in seeds for a in avoidances]
     return run_jobs(jobs, out, pool, progress)
+
+
+def _mode(avoidance: str) -> tuple[str, bool | None]:
+    """``point`` is Zhou's point robots: no avoidance, discs that pass through each other."""
+    return ("none", False) if avoidance == "point" else (avoidance, None)
 
 
 def run_jobs(jobs: list[Job], out: str | Path, pool: Executor, progress: bool = True) -> dict:
@@ -190,8 +195,8 @@ def main(
 ) -> int:
     methods = [a.strip() for a in avoidance.split(",") if a.strip()]
     for m in methods:
-        if m not in ("none", "fgm"):
-            raise ScenarioError("--avoidance", f"unknown method {m!r} (none, fgm)")
+        if m not in ("none", "fgm", "point"):
+            raise ScenarioError("--avoidance", f"unknown method {m!r} (none, fgm, point)")
     seed_range = parse_seeds(seeds)
     with executor(workers, scheduler) as pool:
         counts = sweep(files, seed_range, methods, out, pool)

@@ -95,6 +95,33 @@ def test_random_yaml_text_loads_or_raises_our_error(tmp_path_factory, text):
         sc.load(f)
 
 
-def test_removal_events_warn_that_recovery_is_not_there_yet():
-    doc = {"robots": {"count": 10}, "events": [{"round": 50, "remove": [3]}]}
-    assert any("re-attach" in w for w in Simulation(sc.from_dict(doc)).warnings)
+def test_events_name_the_bad_key():
+    base = {"robots": {"count": 10}}
+    for events, key, words in [
+        ([{"round": 50, "remove": [10]}], "events[0].remove", "no robot 10"),
+        (
+            [{"round": 5, "remove": [3]}, {"round": 9, "remove": [3]}],
+            "events[1].remove",
+            "no robot 3",
+        ),
+        ([{"round": 50, "remove_rank": [10]}], "events[0].remove_rank", "out of range"),
+        (
+            [{"round": 50, "add": [{"id": 4, "value": 1, "position": [5, 5]}]}],
+            "events[0].add[0].id",
+            "already taken",
+        ),
+        (
+            [{"round": 50, "add": [{"id": 40, "value": 1, "position": [100, 5]}]}],
+            "events[0].add[0].position",
+            "wall",
+        ),
+    ]:
+        with pytest.raises(ScenarioError) as e:
+            sc.from_dict({**base, "events": events}, source="t.yaml")
+        assert e.value.key == key and words in str(e.value)
+    # events are checked in round order, whatever order the file lists them in
+    ok = [
+        {"round": 9, "remove": [40]},
+        {"round": 5, "add": [{"id": 40, "value": 1, "position": [5, 5]}]},
+    ]
+    sc.from_dict({**base, "events": ok})

@@ -27,3 +27,62 @@ def test_unreliable_bus(name):
 def test_noisy_sensing_still_no_contact(seed):
     r = run(sc.load("scenarios/faults/noise-0.02.yaml").with_overrides(seed=seed)).to_dict()
     _check(r)
+
+
+# ------------------------------------------------------------- robots removed and added
+EVENT_FILES = ["remove-one", "remove-several", "add-one", "remove-min", "remove-max", "add-min"]
+
+
+def _recovered(r: dict) -> None:
+    """Converged and sorted by true positions, with no cycle ever and no disconnection."""
+    assert r["converged"] and sorted_on_line(r)
+    assert r["tree_cycles"] == 0 and r["tree_breaks"] == 0 and r["disconnections"] == 0
+    live = [x["id"] for x in r["robots"] if not x.get("removed")]
+    assert sorted(r["path"]) == sorted(live)  # one path through every live robot
+
+
+def _live_at_end(s: sc.Scenario) -> int:
+    gone = sum(len(e.remove) + len(e.remove_rank) for e in s.events)
+    return s.n + sum(len(e.add) for e in s.events) - gone
+
+
+@pytest.mark.parametrize("name", EVENT_FILES)
+def test_swarm_recovers_from_robots_removed_or_added(name):
+    s = sc.load(f"scenarios/faults/{name}.yaml")
+    r = run(s).to_dict()
+    _recovered(r)
+    assert r["contacts"] == {"robot_robot": 0, "robot_obstacle": 0}
+    assert r["n"] == _live_at_end(s)
+    removed = {x["value"] for x in r["robots"] if x.get("removed")}
+    values = [x["value"] for x in r["robots"]]
+    if name == "remove-min":
+        assert removed == {min(values)}  # the robot at the end of the line went away ...
+    if name == "remove-max":
+        assert removed == {max(values)}
+    if name in ("remove-min", "add-min"):  # ... and the robots elected a new root
+        live = [x for x in r["robots"] if not x.get("removed")]
+        assert r["path"][0] == min(live, key=lambda x: (x["value"], x["id"]))["id"]
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("name", EVENT_FILES)
+def test_point_robots_recover_on_other_seeds(name, seed):
+    """The recovery logic without the jams of solid discs (seed 3 of remove-several
+    splits the communication graph, which no algorithm can undo: skipped)."""
+    if (name, seed) == ("remove-several", 3):
+        pytest.skip("the removal itself disconnects the swarm")
+    s = sc.load(f"scenarios/faults/{name}.yaml").with_overrides(
+        seed=seed, **{"avoidance.method": "none", "physics.solid": False}
+    )
+    _recovered(run(s).to_dict())
+
+
+def test_a_removal_that_splits_the_swarm_is_reported():
+    from sim.loop import Simulation
+
+    s = sc.load("scenarios/faults/remove-several.yaml").with_overrides(seed=3)
+    sim = Simulation(s)
+    while sim.round < 121:
+        sim.step()
+    assert any("splits the communication graph" in w for w in sim.warnings)
+    assert sim.disconnections == 1

@@ -1,0 +1,16 @@
+# paper-30 gaining a robot mid-run: it hears only robots that already go, attaches to the
+# nearest one and is sorted in.
+name: faults-add-one
+seed: 1
+world:
+  size: [100, 100]
+robots:
+  count: 30
+  radius: 0.5
+  speed: 1.0
+  comm_range: 25.0
+  sense_range: 5.0
+avoidance:
+  method: fgm
+events:
+  - {round: 120, add: [{id: 30, value: 14.5, position: [50, 50]}]}
