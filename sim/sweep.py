@@ -20,13 +20,14 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from sim import scenario as sc
+from sim import summary
 from sim.errors import ScenarioError
 from sim.result import write_atomic
 
 COLUMNS = [
     "key", "scenario", "file", "seed", "avoidance", "status", "n", "solid", "converged",
     "rounds", "sorted_round", "robot_robot", "robot_obstacle", "min_clearance", "waits",
-    "tree_breaks", "disconnections", "lower_bound_rounds", "error",
+    "tree_breaks", "disconnections", "lower_bound_rounds", "tree_cycles", "error",
 ]  # fmt: skip
 
 
@@ -80,7 +81,7 @@ def row_of(record: dict) -> dict:
         "robot_obstacle": r["contacts"]["robot_obstacle"], "min_clearance": r["min_clearance"],
         "waits": r["waits"], "tree_breaks": r["tree_breaks"],
         "disconnections": r["disconnections"], "lower_bound_rounds": r["lower_bound_rounds"],
-        "error": "",
+        "tree_cycles": r.get("tree_cycles", 0), "error": "",
     }  # fmt: skip
 
 
@@ -200,6 +201,7 @@ def main(
     seed_range = parse_seeds(seeds)
     with executor(workers, scheduler) as pool:
         counts = sweep(files, seed_range, methods, out, pool)
+    print(summary.table([row_of(r) for r in Store(out).records()]))
     print(
         f"sweep: {counts['total']} runs, {counts['skipped']} already recorded, "
         f"{counts['ok']} ran, {counts['failed']} failed; table: {Path(out) / 'results.csv'}"

@@ -92,3 +92,20 @@ def run_jobs_quiet(jobs, out, pool):
     from sim.sweep import run_jobs
 
     return run_jobs(jobs, out, pool, progress=False)
+
+
+def test_sweep_prints_one_summary_line_per_scenario_and_mode(tmp_path):
+    cmd = [sys.executable, "-m", "sim.cli", "sweep", FAST, "--seeds", "0:2"]
+    cmd += ["--avoidance", "point,fgm", "--workers", "2", "--out", str(tmp_path)]
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    rows = _rows(tmp_path)
+    assert sorted((r["avoidance"], r["solid"]) for r in rows) == [
+        ("fgm", "True"), ("fgm", "True"), ("none", "False"), ("none", "False")
+    ]  # fmt: skip
+    for mode, avoidance in (("point", "none"), ("fgm", "fgm")):
+        line = next(x.split() for x in out.splitlines() if x.startswith("paper-15") and mode in x)
+        mine = [r for r in rows if r["avoidance"] == avoidance]
+        converged = sum(r["converged"] == "True" for r in mine)
+        contacts = sum(int(r["robot_robot"]) for r in mine)
+        assert line[1] == mode and line[2] == "2" and line[3] == f"{converged}/2"
+        assert int(line[-5]) == contacts
