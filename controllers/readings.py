@@ -39,6 +39,9 @@ class RobotParams:
     settle_rounds: int = 3  # election: rounds of no change before a subtree reports complete
     handshake_timeout: int = 8  # rounds a request waits for an acceptance
     neighbour_timeout: int = 30  # rounds of silence after which a neighbour is gone
+    # rounds without news from the root (seq standing still) after which a robot is cut off;
+    # short, because until it re-attaches nothing keeps its subtree in range of the rest
+    stale_rounds: int = 10
     seq_margin: int = 10  # a cut-off robot adopts only a neighbour this far ahead in seq
     link_margin: float = 0.5  # safety kept inside comm_range on tree edges
     standoff_extra: float = 4.0  # branch robots stop this far beyond touching their parent

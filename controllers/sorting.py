@@ -147,7 +147,7 @@ class SortingController:
         if self.seq > self._fresh_seq:
             self._fresh_seq, self._fresh_round = self.seq, self.round
         silent = self.round - self._fresh_round
-        self.stale = silent > self.p.neighbour_timeout
+        self.stale = silent > self.p.stale_rounds
         if not self.stale:
             return
         live = [
@@ -161,7 +161,7 @@ class SortingController:
         if near:
             _, _, m = min(near)
             self._attach(m)
-        elif silent > 2 * self.p.neighbour_timeout:
+        elif silent > self.p.stale_rounds + self.p.neighbour_timeout:
             self._restart(self.epoch + 1)
 
     def _attach(self, m: Message) -> None:

@@ -86,3 +86,14 @@ def test_a_removal_that_splits_the_swarm_is_reported():
         sim.step()
     assert any("splits the communication graph" in w for w in sim.warnings)
     assert sim.disconnections == 1
+
+
+@pytest.mark.parametrize("bus", [{"bus.drop": 0.3}, {"bus.delay": 2}])
+@pytest.mark.parametrize("name", EVENT_FILES)
+def test_recovery_survives_an_unreliable_bus(name, bus):
+    """Seed 2 with a 2-round delay once let an orphaned subtree drift out of range before
+    it noticed it was cut off."""
+    s = sc.load(f"scenarios/faults/{name}.yaml").with_overrides(
+        seed=2, **{"avoidance.method": "none", "physics.solid": False, **bus}
+    )
+    _recovered(run(s).to_dict())
