@@ -322,6 +322,7 @@ class Simulation:
             for rid in sorted(self.robots)
         ] + [self.removed[rid] for rid in sorted(self.removed)]
         travel = list(self.travel.values())
+        errs = metrics.goal_errors(self._path, pos)
         clearance = self.world.min_clearance
         return Result(
             scenario=s.name,
@@ -355,6 +356,10 @@ class Simulation:
             tree_violations=self.tree_violations,
             tree_cycles=self.tree_cycles,
             parent_switches=sum(rb.brain.switches for rb in self.robots.values()),
+            goal_error={
+                "max": round(float(errs.max()), 4) if len(errs) else 0.0,
+                "mean": round(float(errs.mean()), 4) if len(errs) else 0.0,
+            },
             interrupted=interrupted,
             warnings=list(self.warnings),
         )

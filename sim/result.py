@@ -47,6 +47,7 @@ class Result:
     tree_violations: int = 0
     tree_cycles: int = 0
     parent_switches: int = 0
+    goal_error: dict[str, float] = field(default_factory=dict)
     interrupted: bool = False
     warnings: list[str] = field(default_factory=list)
 
