@@ -46,6 +46,8 @@ class RobotParams:
     link_margin: float = 0.5  # safety kept inside comm_range on tree edges
     standoff_extra: float = 4.0  # branch robots stop this far beyond touching their parent
     beside: float = 3.0  # branch robots wait this far off the path's local line
+    line_of_sight: bool = False  # take a new parent only across free space (experimental)
+    sight_patience: int = 30  # rounds an operation waits for a clear view, then goes ahead
 
     @property
     def safe_link(self) -> float:

@@ -84,6 +84,9 @@ class SortingController:
         self._fresh_seq = 0
         self._fresh_round = 0
         self._hold = 0  # after a restart, choose no parent before this round
+        # experimental line-of-sight rule: on, and rounds an operation has been held up by it
+        self._sight = params.line_of_sight
+        self._sight_wait = 0
 
     # ------------------------------------------------------------------ round
     def step(self, inbox: list[Message], readings: Readings) -> Decision:
@@ -123,6 +126,7 @@ class SortingController:
         self.on_path, self.fparent = False, NONE
         self.request = self.accepted = None
         self.approach = NONE
+        self._sight, self._sight_wait = self.p.line_of_sight, 0
         self.seq = self._fresh_seq = 0
         self.stale = False
         self._fresh_round = self.round
@@ -277,13 +281,15 @@ class SortingController:
             tm = msgs.get(req.target)
             if tm is not None and tm.accept_to == self.sn and tm.accept_id == req.rid:
                 self.request = None
-                if self._valid(req.op, req.target, msgs, rd):
+                if self._valid(req.op, req.target, msgs, rd):  # with sight as requested
                     self.parent = req.target
                     self.switches += 1
                     switched = True
+                self._sight = self.p.line_of_sight
                 self.quiet_until = self.round + 2
             elif self.round - req.since > self.p.handshake_timeout:
                 self.request = None
+                self._sight = self.p.line_of_sight
                 self.quiet_until = self.round + 1 + int(self.rng.integers(0, 4))
 
         acc = self.accepted
@@ -308,12 +314,35 @@ class SortingController:
             op, target = choice
             self.request = _Request(target, op, self.round, self.round)
 
-    def _in_reach(self, sn: int, rd: Readings, strict: bool = True) -> bool:
-        """Close enough to switch to (``strict``), or merely a comm neighbour."""
+    def _in_reach(self, sn: int, rd: Readings, strict: bool = True, sight: bool = False) -> bool:
+        """Close enough to switch to (``strict``), or merely a comm neighbour; with
+        ``sight`` and the line-of-sight rule on, also in plain view."""
         rel = rd.neighbours.get(sn)
         if rel is None:
             return False
-        return not strict or math.hypot(*rel) <= self.p.safe_link
+        if not strict:
+            return True
+        if math.hypot(*rel) > self.p.safe_link:
+            return False
+        return not (sight and self._sight) or self._in_sight(sn, rel, rd)
+
+    def _in_sight(self, sn: int, rel: Vec, rd: Readings) -> bool:
+        """No path robot within sensing range, other than my parent and the partner, lies
+        across the segment to the partner. Discs cannot straighten a path edge that crosses
+        another stretch of the path: the robots of that stretch are in the way."""
+        wide = 2 * self.p.radius + self.p.clearance
+        tx, ty = rel
+        tt = tx * tx + ty * ty
+        for other, (x, y) in rd.neighbours.items():
+            if other in (sn, self.parent) or x * x + y * y > self.p.sense_range**2:
+                continue
+            heard = self.heard.get(other)
+            if heard is None or not heard[0].on_path:
+                continue
+            t = max(0.0, min(1.0, (x * tx + y * ty) / tt)) if tt > 0 else 0.0
+            if math.hypot(x - t * tx, y - t * ty) < wide:
+                return False
+        return True
 
     def _peer(self, sn: int, msgs: dict[int, Message]) -> Message | None:
         m = msgs.get(sn)
@@ -328,7 +357,7 @@ class SortingController:
             return []
         out: list[tuple[int, int]] = []
         gm = self._peer(pm.parent, msgs) if pm.parent != NONE else None
-        grand_ok = gm is not None and gm.on_path and self._in_reach(gm.sn, rd, strict)
+        grand_ok = gm is not None and gm.on_path and self._in_reach(gm.sn, rd, strict, True)
         siblings = [
             m
             for sn, m in msgs.items()
@@ -339,14 +368,14 @@ class SortingController:
                 out.append((DELETE, gm.sn))
             ins = [s for s in siblings if not s.on_path and pm.key < s.key < self.key]
             for s in sorted(ins, key=lambda m: m.key, reverse=True):
-                if self._in_reach(s.sn, rd, strict):
+                if self._in_reach(s.sn, rd, strict, True):
                     out.append((INSERT, s.sn))
         else:
             if grand_ok and self.key < pm.key:
                 out.append((NAV_MIN, gm.sn))
             if self.key > pm.key:
                 for s in siblings:
-                    if s.on_path and self.key > s.key and self._in_reach(s.sn, rd, strict):
+                    if s.on_path and self.key > s.key and self._in_reach(s.sn, rd, strict, True):
                         out.append((NAV_MAX, s.sn))
         return out
 
@@ -355,12 +384,31 @@ class SortingController:
             tm = msgs.get(target)
             if tm is not None and not tm.requesting:
                 return op, target
+        if self._sight:
+            blocked = self._blocked(msgs, rd)
+            if blocked is not None:
+                return blocked
         # The paper assumes partners are neighbours; on a sparse path two hops can exceed
         # the range. Then walk toward the partner instead of the geometric goal.
         wanted = self._candidates(msgs, rd, strict=False)
         if wanted:
             self.approach = wanted[0][1]
         return None
+
+    def _blocked(self, msgs: dict[int, Message], rd: Readings) -> tuple[int, int] | None:
+        """An operation held up only by the line-of-sight rule goes ahead after
+        ``sight_patience`` rounds: the rule may delay sorting, never stop it."""
+        self._sight = False
+        held = [(op, t) for op, t in self._candidates(msgs, rd) if not msgs[t].requesting]
+        if not held:
+            self._sight, self._sight_wait = True, 0
+            return None
+        self._sight_wait += 1
+        if self._sight_wait <= self.p.sight_patience:
+            self._sight = True
+            return None
+        self._sight_wait = 0
+        return held[0]  # sight stays off until this request is over
 
     def _valid(self, op: int, target: int, msgs: dict[int, Message], rd: Readings) -> bool:
         return (op, target) in self._candidates(msgs, rd)

@@ -46,6 +46,7 @@ class Simulation:
             comm_range=r.comm_range,
             sense_range=r.sense_range,
             clearance=s.avoidance.margin,
+            line_of_sight=s.avoidance.line_of_sight,
         )
         self.world = World(
             s.world.size, r.radius, s.physics.solid, s.physics.round_dt, s.physics.substeps, r.speed

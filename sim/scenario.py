@@ -64,6 +64,9 @@ class Avoidance(_Strict):
     beta: float = Field(default=1.0, ge=0)
     fov_deg: float = Field(default=180.0, gt=0, le=360)
     margin: float = Field(default=0.1, ge=0)
+    # experimental: a robot takes a new parent only if no path robot it senses lies across
+    # the segment to it (see the README); off by default, which is the paper's algorithm
+    line_of_sight: bool = False
 
 
 class Bus(_Strict):
