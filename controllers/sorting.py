@@ -165,6 +165,7 @@ class SortingController:
         if near:
             _, _, m = min(near)
             self._attach(m)
+            self.switches += 1
         elif silent > self.p.stale_rounds + self.p.neighbour_timeout:
             self._restart(self.epoch + 1)
 
@@ -176,7 +177,7 @@ class SortingController:
         self.go = True
         self.request = self.accepted = None
         self.approach = NONE
-        self.switches += 1
+        self._sight = self.p.line_of_sight
         self.quiet_until = self.round + 2
 
     def _join(self, msgs: dict[int, Message], rd: Readings) -> bool:
@@ -195,7 +196,6 @@ class SortingController:
         for _, sn in near:
             if self._in_reach(sn, rd):
                 self._attach(msgs[sn])
-                self.switches -= 1  # joining is not a parent change
                 return True
         if near:
             self.approach = near[0][1]  # out of reach: go nearer first
