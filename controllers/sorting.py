@@ -442,9 +442,7 @@ class SortingController:
             return (0.0, 0.0), keep
         target = self.approach
         if target != NONE and target in nb:
-            pp = nb[target]
-            d = math.hypot(*pp)
-            gx, gy = pp[0] / d * self.p.speed, pp[1] / d * self.p.speed
+            gx, gy = self._toward(target, rd)
         elif self.on_path:
             fp = nb.get(self.fparent)
             if fp is None:

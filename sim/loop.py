@@ -119,16 +119,15 @@ class Simulation:
             pos = self.positions_by_id()
             by_key = sorted(self.robots, key=lambda rid: (self.values[rid], rid))
             ranked = [by_key[k] for k in ev.remove_rank if -len(by_key) <= k < len(by_key)]
-            for rid in dict.fromkeys([*ev.remove, *ranked]):
-                if rid in self.robots:
-                    p = pos[rid]
-                    self.removed[rid] = RobotState(
-                        rid, self.values[rid], float(p[0]), float(p[1]), False, True
-                    )
-                    del self.robots[rid]
-                    self.world.remove_robot(rid)
-                    self.bus.forget(rid)
-            gone = [rid for rid in dict.fromkeys([*ev.remove, *ranked]) if rid in self.removed]
+            gone = [rid for rid in dict.fromkeys([*ev.remove, *ranked]) if rid in self.robots]
+            for rid in gone:
+                p = pos[rid]
+                self.removed[rid] = RobotState(
+                    rid, self.values[rid], float(p[0]), float(p[1]), False, True
+                )
+                del self.robots[rid]
+                self.world.remove_robot(rid)
+                self.bus.forget(rid)
             if gone:
                 self._warn_if_split(gone)
             for spec in ev.add:
@@ -164,11 +163,11 @@ class Simulation:
         w, h = s.world.size
         pos = self.world.positions()
         ring = np.linspace(0, 2 * math.pi, 24, endpoint=False)
+        lo, hi = r + s.avoidance.margin, np.array([w, h]) - r - s.avoidance.margin
         for radius in np.arange(0.0, max(w, h), gap / 2):
             pts = want + radius * np.column_stack([np.cos(ring), np.sin(ring)])
             if radius == 0.0:
                 pts = want[None, :]
-            lo, hi = r + s.avoidance.margin, np.array([w, h]) - r - s.avoidance.margin
             ok = np.all((pts >= lo) & (pts <= hi), axis=1)
             ok &= obstacles.clearance_ok(pts, s, s.avoidance.margin)
             if len(pos):

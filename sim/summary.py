@@ -8,7 +8,7 @@ from collections import defaultdict
 
 def mode(row: dict) -> str:
     """fgm, none (solid discs, no avoidance) or point (no avoidance, discs pass through)."""
-    if row["avoidance"] == "none" and str(row.get("solid")) in ("False", "false"):
+    if row["avoidance"] == "none" and row.get("solid") is False:
         return "point"
     return str(row["avoidance"])
 
@@ -25,7 +25,7 @@ def table(rows: list[dict]) -> str:
     lines = [head]
     for (scenario, m), rs in sorted(groups.items()):
         ok = [r for r in rs if r["status"] == "ok"]
-        conv = [r for r in ok if _true(r["converged"])]
+        conv = [r for r in ok if r["converged"]]
         srt = [r for r in ok if r.get("sorted_round") not in (None, "")]
         rounds = [int(r["rounds"]) for r in conv]
         spread = (
@@ -33,7 +33,7 @@ def table(rows: list[dict]) -> str:
         )
 
         def total(col: str, ok: list[dict] = ok) -> int:
-            return sum(int(r.get(col) or 0) for r in ok)
+            return sum(r.get(col) or 0 for r in ok)
 
         lines.append(
             f"{scenario:<24} {m:<6} {len(rs):>4} {len(conv):>4}/{len(ok):<4} {len(srt):>6} "
@@ -42,7 +42,3 @@ def table(rows: list[dict]) -> str:
         )
     lines.append("rounds*: mean ± sd over the converged runs; contacts: robot-robot, summed")
     return "\n".join(lines)
-
-
-def _true(value: object) -> bool:
-    return value is True or str(value) in ("True", "true")
