@@ -48,6 +48,7 @@ class RobotParams:
     beside: float = 3.0  # branch robots wait this far off the path's local line
     line_of_sight: bool = False  # take a new parent only across free space (experimental)
     sight_patience: int = 30  # rounds an operation waits for a clear view, then goes ahead
+    goal_pairs: int = 1  # path goal: mean of the midpoints of the k-th neighbours, k <= this
 
     @property
     def safe_link(self) -> float:

@@ -448,12 +448,47 @@ class SortingController:
             if fp is None:
                 return (0.0, 0.0), keep
             gx, gy = (pp[0] + fp[0]) / 2, (pp[1] + fp[1]) / 2
+            if self.p.goal_pairs > 1:
+                gx, gy = self._wide_goal(rd, (gx, gy))
         else:
             gx, gy = self._beside_parent(pp, nb)
         n = math.hypot(gx, gy)
         if n > self.p.speed:
             gx, gy = gx / n * self.p.speed, gy / n * self.p.speed
         return (gx, gy), keep
+
+    def _wide_goal(self, rd: Readings, near: Vec) -> Vec:
+        """Mean of the midpoints of the path robots k hops before and after me, for every
+        k up to ``goal_pairs`` at which both are heard (``near`` is k = 1).
+
+        Where a fold or a corner puts the nearest midpoint inside my neighbours' discs, the
+        wider midpoints still lie in the free side of the bend; on a straight, evenly
+        spaced line all of them are where I am, so the settled line is the paper's.
+        A path robot's hop count to the root is its place on the path.
+        """
+        nb = rd.neighbours
+        fresh = self.round - 2
+        by_dist: dict[int, Vec] = {}
+        for sn, (m, t) in self.heard.items():
+            if (
+                t >= fresh
+                and sn in nb
+                and m.on_path
+                and m.go
+                and m.epoch == self.epoch
+                and m.root == self.root
+            ):
+                by_dist[m.dist] = nb[sn]
+        sx, sy, n = near[0], near[1], 1
+        me = self.dist
+        for k in range(2, self.p.goal_pairs + 1):
+            a, b = by_dist.get(me - k), by_dist.get(me + k)
+            if a is None or b is None:
+                break
+            sx += (a[0] + b[0]) / 2
+            sy += (a[1] + b[1]) / 2
+            n += 1
+        return sx / n, sy / n
 
     def _beside_parent(self, pp: Vec, nb: dict[int, Vec]) -> Vec:
         """A branch robot waits beside its parent, off the local line of the path, so that

@@ -15,8 +15,11 @@ import matplotlib.pyplot as plt
 
 def mode_of(r: dict) -> str:
     if r["avoidance"] != "none":
-        return r["avoidance"]
-    return "none (solid discs)" if r.get("solid", True) else "none (point robots)"
+        name = r["avoidance"]
+    else:
+        name = "none (solid discs)" if r.get("solid", True) else "none (point robots)"
+    pairs = r.get("goal_pairs", 1)
+    return name if pairs == 1 else f"{name}, goal pairs {pairs}"
 
 
 def load_results(paths: list[str | Path]) -> list[dict]:

@@ -28,6 +28,7 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--seed", type=int)
     run.add_argument("--avoidance", choices=["none", "fgm"])
     run.add_argument("--max-rounds", type=int)
+    run.add_argument("--goal-pairs", type=int, help="sorting.goal_pairs (1: the paper's rule)")
     val = sub.add_parser("validate", help="check a scenario file")
     val.add_argument("scenario")
     bench = sub.add_parser("bench", help="measure per-round cost against bare pymunk")
@@ -41,6 +42,9 @@ def _parser() -> argparse.ArgumentParser:
     t1.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
     t1.add_argument("--out", default="out/table1", help="folder for the runs, table and plots")
     t1.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler")
+    t1.add_argument(
+        "--goal-pairs", type=int, default=1, help="sorting.goal_pairs (1: the paper's rule)"
+    )
     sw = sub.add_parser("sweep", help="seeded runs on a process pool or a Dask cluster")
     sw.add_argument("scenarios", nargs="+")
     sw.add_argument("--seeds", default="0:10", help="A:B is seeds A..B-1")
@@ -52,6 +56,9 @@ def _parser() -> argparse.ArgumentParser:
     sw.add_argument("--out", required=True, help="folder: runs/*.json and results.csv")
     sw.add_argument("--workers", type=int, default=None)
     sw.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler")
+    sw.add_argument(
+        "--goal-pairs", help="sorting.goal_pairs, one or a comma list (default: the file's)"
+    )
     pl = sub.add_parser("plot", help="rounds and contacts vs number of robots, from results")
     pl.add_argument("results", nargs="+", help="result JSON files or folders of them")
     pl.add_argument("--out", default="out/plots", help="folder for the PNG files")
@@ -75,6 +82,8 @@ def _load(path: str, args: argparse.Namespace | None = None):
         if args.max_rounds < 1:
             raise ScenarioError(path, "must be >= 1", "--max-rounds")
         over["stop.max_rounds"] = args.max_rounds
+    if args.goal_pairs is not None:
+        over["sorting.goal_pairs"] = args.goal_pairs
     if over:
         try:
             s = s.with_overrides(**over)
@@ -101,8 +110,9 @@ def summary(r) -> str:
     state = "converged" if r.converged else ("interrupted" if r.interrupted else "did not converge")
     sorted_at = f", sorted at {r.sorted_round}" if r.sorted_round is not None else ""
     clear = f"{r.min_clearance:.3f}" if r.min_clearance is not None else "n/a"
+    pairs = f" goal_pairs={r.goal_pairs}" if r.goal_pairs != 1 else ""
     return (
-        f"{r.scenario} seed={r.seed} avoidance={r.avoidance} n={r.n}: {state} after "
+        f"{r.scenario} seed={r.seed} avoidance={r.avoidance}{pairs} n={r.n}: {state} after "
         f"{r.rounds} rounds{sorted_at}; contacts robot-robot={r.contacts['robot_robot']} "
         f"robot-obstacle={r.contacts['robot_obstacle']}; min clearance {clear}; "
         f"lower bound {r.lower_bound_rounds}; {r.wall_time_s:.2f} s"
@@ -171,12 +181,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "table1":
             from sim.table1 import main as table1_main
 
-            return table1_main(args.seeds, args.workers, args.out, args.scheduler)
+            return table1_main(args.seeds, args.workers, args.out, args.scheduler, args.goal_pairs)
         if args.command == "sweep":
             from sim.sweep import main as sweep_main
 
             return sweep_main(
-                args.scenarios, args.seeds, args.avoidance, args.out, args.workers, args.scheduler
+                args.scenarios,
+                args.seeds,
+                args.avoidance,
+                args.out,
+                args.workers,
+                args.scheduler,
+                args.goal_pairs,
             )
         if args.command == "plot":
             from render.plots import plot

@@ -47,6 +47,7 @@ class Simulation:
             sense_range=r.sense_range,
             clearance=s.avoidance.margin,
             line_of_sight=s.avoidance.line_of_sight,
+            goal_pairs=s.sorting.goal_pairs,
         )
         self.world = World(
             s.world.size, r.radius, s.physics.solid, s.physics.round_dt, s.physics.substeps, r.speed
@@ -351,6 +352,7 @@ class Simulation:
             robots=robots,
             path=list(self._path),
             solid=s.physics.solid,
+            goal_pairs=s.sorting.goal_pairs,
             n=len(self.robots),
             election_round=self.election_round,
             tree_violations=self.tree_violations,

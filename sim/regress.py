@@ -17,14 +17,16 @@ CASES: list[tuple[str, int, str]] = (
     [("paper-15", s, a) for s in range(5) for a in ("none", "fgm")]
     + [("paper-30", s, a) for s in range(3) for a in ("none", "fgm")]
     + [("obstacle-disc", 0, "fgm"), ("obstacle-concave", 0, "fgm")]
-)
+    + [("paper-30", s, a) for s in range(3) for a in ("none+k4", "fgm+k4")]
+)  # "+k4": with sorting.goal_pairs = 4
 ROUNDS_TOLERANCE = 0.10  # rounds may drift this much (relative) before the test fails
 
 
 def measure(case: tuple[str, int, str]) -> dict:
     name, seed, avoidance = case
+    method, _, pairs = avoidance.partition("+k")
     s = sc.load(f"scenarios/{name}.yaml").with_overrides(
-        seed=seed, **{"avoidance.method": avoidance}
+        seed=seed, **{"avoidance.method": method, "sorting.goal_pairs": int(pairs or 1)}
     )
     r = run(s)
     return {

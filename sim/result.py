@@ -42,6 +42,7 @@ class Result:
     path: list[int]
     # additions beyond SPEC §7
     solid: bool = True
+    goal_pairs: int = 1  # sorting.goal_pairs: 1 is the paper's midpoint rule
     n: int = 0
     election_round: int | None = None
     tree_violations: int = 0

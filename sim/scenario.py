@@ -69,6 +69,12 @@ class Avoidance(_Strict):
     line_of_sight: bool = False
 
 
+class Sorting(_Strict):
+    # a path robot aims at the mean of the midpoints of its k-th path neighbours before and
+    # after it, k = 1..goal_pairs, as far as both are heard; 1 is the paper's midpoint rule
+    goal_pairs: int = Field(default=1, ge=1)
+
+
 class Bus(_Strict):
     drop: float = Field(default=0.0, ge=0, le=1)
     delay: int = Field(default=0, ge=0)
@@ -122,6 +128,7 @@ class Scenario(_Strict):
     world: World = World()
     robots: Robots
     avoidance: Avoidance = Avoidance()
+    sorting: Sorting = Sorting()
     bus: Bus = Bus()
     sensing: Sensing = Sensing()
     physics: Physics = Physics()

@@ -7,10 +7,13 @@ from collections import defaultdict
 
 
 def mode(row: dict) -> str:
-    """fgm, none (solid discs, no avoidance) or point (no avoidance, discs pass through)."""
+    """fgm, none (solid discs, no avoidance) or point (no avoidance, discs pass through);
+    ``+k4`` and so on when the goal is not the paper's midpoint rule."""
+    name = str(row["avoidance"])
     if row["avoidance"] == "none" and row.get("solid") is False:
-        return "point"
-    return str(row["avoidance"])
+        name = "point"
+    pairs = int(row.get("goal_pairs") or 1)
+    return name if pairs == 1 else f"{name}+k{pairs}"
 
 
 def table(rows: list[dict]) -> str:
@@ -18,7 +21,7 @@ def table(rows: list[dict]) -> str:
     for row in rows:
         groups[(str(row["scenario"]), mode(row))].append(row)
     head = (
-        f"{'scenario':<24} {'mode':<6} {'runs':>4} {'converged':>9} {'sorted':>6} "
+        f"{'scenario':<24} {'mode':<9} {'runs':>4} {'converged':>9} {'sorted':>6} "
         f"{'rounds*':>14} {'contacts':>8} {'cycles':>6} {'breaks':>6} {'disconn':>7} "
         f"{'failed':>6}"
     )
@@ -36,7 +39,7 @@ def table(rows: list[dict]) -> str:
             return sum(r.get(col) or 0 for r in ok)
 
         lines.append(
-            f"{scenario:<24} {m:<6} {len(rs):>4} {len(conv):>4}/{len(ok):<4} {len(srt):>6} "
+            f"{scenario:<24} {m:<9} {len(rs):>4} {len(conv):>4}/{len(ok):<4} {len(srt):>6} "
             f"{spread:>14} {total('robot_robot'):>8} {total('tree_cycles'):>6} "
             f"{total('tree_breaks'):>6} {total('disconnections'):>7} {len(rs) - len(ok):>6}"
         )

@@ -28,6 +28,7 @@ COLUMNS = [
     "key", "scenario", "file", "seed", "avoidance", "status", "n", "solid", "converged",
     "rounds", "sorted_round", "robot_robot", "robot_obstacle", "min_clearance", "waits",
     "tree_breaks", "disconnections", "lower_bound_rounds", "tree_cycles", "error",
+    "goal_pairs",
 ]  # fmt: skip
 
 
@@ -37,16 +38,20 @@ class Job:
     seed: int
     avoidance: str
     solid: bool | None = None  # None: as the scenario says
+    goal_pairs: int | None = None  # None: as the scenario says
 
     @property
     def key(self) -> str:
         point = "__point" if self.solid is False else ""
-        return f"{Path(self.file).stem}__s{self.seed}__{self.avoidance}{point}"
+        pairs = f"__k{self.goal_pairs}" if self.goal_pairs is not None else ""
+        return f"{Path(self.file).stem}__s{self.seed}__{self.avoidance}{point}{pairs}"
 
     def scenario(self) -> sc.Scenario:
         over: dict[str, object] = {"seed": self.seed, "avoidance.method": self.avoidance}
         if self.solid is not None:
             over["physics.solid"] = self.solid
+        if self.goal_pairs is not None:
+            over["sorting.goal_pairs"] = self.goal_pairs
         return sc.load(self.file).with_overrides(**over)
 
 
@@ -82,6 +87,7 @@ def row_of(record: dict) -> dict:
         "waits": r["waits"], "tree_breaks": r["tree_breaks"],
         "disconnections": r["disconnections"], "lower_bound_rounds": r["lower_bound_rounds"],
         "tree_cycles": r.get("tree_cycles", 0), "error": "",
+        "goal_pairs": r.get("goal_pairs", 1),
     }  # fmt: skip
 
 
@@ -98,6 +104,19 @@ def parse_seeds(text: str) -> range:
     if len(seeds) == 0:
         raise ScenarioError("--seeds", f"{text!r} is empty")
     return seeds
+
+
+def parse_goal_pairs(text: str | None) -> list[int | None]:
+    """``4`` or ``1,4``; None keeps what each scenario file says."""
+    if text is None:
+        return [None]
+    try:
+        pairs = [int(x) for x in text.split(",") if x.strip()]
+    except ValueError:
+        raise ScenarioError("--goal-pairs", f"expected N or N,M,..., got {text!r}") from None
+    if not pairs or min(pairs) < 1:
+        raise ScenarioError("--goal-pairs", f"each must be >= 1, got {text!r}")
+    return list(pairs)
 
 
 class Store:
@@ -147,11 +166,18 @@ def sweep(
     out: str | Path,
     pool: Executor,
     progress: bool = True,
+    goal_pairs: Iterable[int | None] = (None,),
 ) -> dict[str, int]:
     files = list(files)
     for f in files:
         sc.load(f)  # bad input stops the sweep before anything runs
-    jobs = [Job(f, s, *_mode(a)) for f in files for s in seeds for a in avoidances]
+    jobs = [
+        Job(f, s, *_mode(a), goal_pairs=k)
+        for f in files
+        for s in seeds
+        for a in avoidances
+        for k in goal_pairs
+    ]
     return run_jobs(jobs, out, pool, progress)
 
 
@@ -193,14 +219,16 @@ def main(
     out: str,
     workers: int | None,
     scheduler: str | None,
+    goal_pairs: str | None = None,
 ) -> int:
     methods = [a.strip() for a in avoidance.split(",") if a.strip()]
     for m in methods:
         if m not in ("none", "fgm", "point"):
             raise ScenarioError("--avoidance", f"unknown method {m!r} (none, fgm, point)")
     seed_range = parse_seeds(seeds)
+    pairs = parse_goal_pairs(goal_pairs)
     with executor(workers, scheduler) as pool:
-        counts = sweep(files, seed_range, methods, out, pool)
+        counts = sweep(files, seed_range, methods, out, pool, goal_pairs=pairs)
     print(summary.table([row_of(r) for r in Store(out).records()]))
     print(
         f"sweep: {counts['total']} runs, {counts['skipped']} already recorded, "

@@ -11,6 +11,7 @@ import statistics
 from dataclasses import dataclass
 from pathlib import Path
 
+from sim.errors import ScenarioError
 from sim.sweep import Job, Store, executor, run_jobs
 
 PAPER = {15: (132, 138), 30: (155, 230), 45: (174, 1252), 60: (196, 2960)}
@@ -32,12 +33,14 @@ class Row:
     lower_bound: int
 
 
-def jobs(sizes: list[int], seeds: int) -> list[Job]:
+def jobs(sizes: list[int], seeds: int, goal_pairs: int = 1) -> list[Job]:
+    """``goal_pairs`` 1 is the paper's rule, the files' own, so those runs keep their keys."""
+    k = None if goal_pairs == 1 else goal_pairs
     out = []
     for n in sizes:
         f = f"scenarios/paper-{n}.yaml"
         for seed in range(seeds):
-            out += [Job(f, seed, avoidance, solid) for avoidance, solid in MODES.values()]
+            out += [Job(f, seed, avoidance, solid, k) for avoidance, solid in MODES.values()]
     return out
 
 
@@ -98,18 +101,27 @@ def table(rows: list[Row], seeds: int) -> str:
 
 
 def main(
-    seeds: int, workers: int | None, out: str = "out/table1", scheduler: str | None = None
+    seeds: int,
+    workers: int | None,
+    out: str = "out/table1",
+    scheduler: str | None = None,
+    goal_pairs: int = 1,
 ) -> int:
-    wanted = jobs(list(PAPER), seeds)
+    if goal_pairs < 1:
+        raise ScenarioError("--goal-pairs", f"must be >= 1, got {goal_pairs}")
+    wanted = jobs(list(PAPER), seeds, goal_pairs)
     with executor(workers, scheduler) as pool:
         counts = run_jobs(wanted, out, pool)
     keys = {j.key for j in wanted}
     records = [r for r in Store(out).records() if r["key"] in keys]
+    if goal_pairs != 1:
+        print(f"sorting.goal_pairs = {goal_pairs} (the paper's rule is 1)\n")
     print(table(rows_of(records), seeds))
     if counts["failed"]:
         print(f"\n{counts['failed']} runs failed; see {Path(out) / 'results.csv'}")
     from render.plots import plot
 
-    for path in plot([Path(out) / "runs"], out):
+    runs = [Path(out) / "runs" / f"{j.key}.json" for j in wanted]
+    for path in plot([p for p in runs if p.exists()], out):
         print(f"plot: {path}")
     return 0

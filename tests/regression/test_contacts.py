@@ -25,5 +25,5 @@ def test_counts_match_the_table(case):
     assert got["contacts"] == want["contacts"]
     assert got["converged"] == want["converged"]
     assert abs(got["rounds"] - want["rounds"]) <= ROUNDS_TOLERANCE * want["rounds"]
-    if case[2] == "fgm":
+    if case[2].startswith("fgm"):
         assert got["contacts"] == {"robot_robot": 0, "robot_obstacle": 0}
