@@ -1,6 +1,7 @@
 """Same scenario and seed, same result; the truth-side measures behave."""
 
 import numpy as np
+import pytest
 
 from sim import metrics
 from sim import scenario as sc
@@ -13,8 +14,11 @@ def _strip(d):
     return d
 
 
-def test_same_seed_same_result():
-    s = sc.load("scenarios/paper-30.yaml").with_overrides(seed=3, **{"stop.max_rounds": 300})
+@pytest.mark.parametrize("pairs", [1, 4])
+def test_same_seed_same_result(pairs):
+    s = sc.load("scenarios/paper-30.yaml").with_overrides(
+        seed=3, **{"stop.max_rounds": 300, "sorting.goal_pairs": pairs}
+    )
     assert _strip(run(s).to_dict()) == _strip(run(s).to_dict())
 
 
