@@ -71,7 +71,7 @@ def test_scenario_key_reaches_the_result():
     assert run(s.with_overrides(**{"stop.max_rounds": 5})).goal_pairs == 3
 
 
-@pytest.mark.parametrize("n, seed", [(n, s) for n in (30, 45, 60) for s in range(10)])
+@pytest.mark.parametrize("n, seed", [(n, s) for n in (15, 30, 45, 60) for s in range(10)])
 def test_paper_swarms_converge_with_no_contact(n, seed):
     s = sc.load(f"scenarios/paper-{n}.yaml").with_overrides(seed=seed, **{"sorting.goal_pairs": 4})
     r = run(s).to_dict()
