@@ -116,7 +116,7 @@ def parse_goal_pairs(text: str | None) -> list[int | None]:
         raise ScenarioError("--goal-pairs", f"expected N or N,M,..., got {text!r}") from None
     if not pairs or min(pairs) < 1:
         raise ScenarioError("--goal-pairs", f"each must be >= 1, got {text!r}")
-    return list(pairs)
+    return pairs
 
 
 class Store:
