@@ -3,7 +3,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv demo test lint format bench clean
+.PHONY: venv demo test lint format bench docs clean
 
 venv: $(STAMP)
 
@@ -31,6 +31,11 @@ format: venv
 
 bench: venv
 	$(BIN)/swarmorder bench
+
+# rewrite every printed figure in README.md and docs/RESULTS.md from its command (long:
+# the 20-seed sweeps take a while); `$(BIN)/python docs/generate.py WORDS` does a part
+docs: venv
+	$(BIN)/python docs/generate.py
 
 clean:
 	rm -rf $(VENV) out .pytest_cache

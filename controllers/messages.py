@@ -10,8 +10,13 @@ NONE = -1  # "no robot" in serial-number fields
 
 # Topological operations (SPEC §4.2), carried in a request.
 INSERT, DELETE, NAV_MIN, NAV_MAX = 1, 2, 3, 4
+# ``slots`` rule only: a branch robot takes as parent a path robot it hears whose key is
+# below its own, the nearest below it it hears (a navigation of many hops at once)
+JUMP = 5
 SIBLING_OPS = (INSERT, NAV_MAX)  # new parent is a child of my parent
 ANCESTOR_OPS = (DELETE, NAV_MIN)  # new parent is my grandparent
+
+Vec = tuple[float, float]
 
 
 @dataclass(frozen=True, slots=True)
@@ -41,3 +46,13 @@ class Message:
     epoch: int = 0
     seq: int = 0  # the root's round counter, copied down the tree from parent to child
     stale: bool = False  # my seq has not advanced for a neighbour timeout: I am cut off
+    # ``slots`` rule (controllers/slots.py). ``theta`` turns my frame into the root's;
+    # ``probe`` is my bearing to one neighbour still without a theta, so that it can
+    # work out its own; the vectors are in the root's frame
+    succ_key: Key | None = None  # key of my path successor (feedback parent)
+    theta: float | None = None
+    probe_to: int = NONE
+    probe_at: Vec | None = None
+    to_min: Vec | None = None  # vector to the min along the primary tree (None: unknown)
+    to_max: Vec | None = None  # vector to the max along the path (None: unknown)
+    length: int = 0  # robots on the main path, passed back from the max (0: not known)

@@ -19,7 +19,8 @@ class Segment:
 
 @dataclass(frozen=True, slots=True)
 class Readings:
-    # comm neighbours: serial number -> relative position (the paper's "relative direction")
+    # comm neighbours heard this round: serial number -> relative position, read off the
+    # signal of the message each delivered (the paper's "relative direction")
     neighbours: dict[int, Vec]
     # every robot disc within sense_range: (k, 2) relative centres
     discs: np.ndarray = field(default_factory=lambda: np.empty((0, 2)))
@@ -39,6 +40,7 @@ class RobotParams:
     settle_rounds: int = 3  # election: rounds of no change before a subtree reports complete
     handshake_timeout: int = 8  # rounds a request waits for an acceptance
     neighbour_timeout: int = 30  # rounds of silence after which a neighbour is gone
+    neighbour_memory: int = 4  # rounds a lost neighbour is still assumed where last heard
     # rounds without news from the root (seq standing still) after which a robot is cut off;
     # short, because until it re-attaches nothing keeps its subtree in range of the rest
     stale_rounds: int = 10
@@ -49,6 +51,19 @@ class RobotParams:
     line_of_sight: bool = False  # take a new parent only across free space (experimental)
     sight_patience: int = 30  # rounds an operation waits for a clear view, then goes ahead
     goal_pairs: int = 1  # path goal: mean of the midpoints of the k-th neighbours, k <= this
+    # "paper": the paper's operations and midpoint goal; "slots": the same operations plus
+    # long jumps, and path robots aim at their rank's slot on the min-max segment
+    rule: str = "paper"
+    fresh_rounds: int = 3  # a neighbour's vectors older than this are not chained
+    still: float = 0.05  # a neighbour whose reading moved less than this has not moved
+    goal_jump: float = 0.3  # a slot estimate that moves more than this is taken at once
+    goal_smoothing: float = 0.3  # else it is averaged, this much of each new reading
+    jump_lock: int = 12  # rounds after accepting a request in which a robot does not jump
+    lane: float = 1.6  # a robot that cannot pass along the line does so this far beside it
+    lane_patience: int = 8  # rounds without progress toward its slot before it does
+    lane_progress: float = 0.3  # what counts as progress
+    lane_rounds: int = 60  # longest stay in the lane
+    deadband: float = 0.02  # nearer its slot estimate than this, a robot holds still
 
     @property
     def safe_link(self) -> float:

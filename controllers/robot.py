@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from controllers.avoidance import AvoidanceFilter, make_filter
+from controllers.bug import BoundaryFollower
 from controllers.connectivity import limit_step, pull_back
 from controllers.messages import Message
 from controllers.readings import Readings, RobotParams, Vec
@@ -40,22 +41,31 @@ class Robot:
         self.escape = getattr(self.avoid, "escape", None)
         self.stuck = 0  # rounds in a row with a goal and (almost) no way toward it
         self.escaping = 0  # rounds left in escape mode
+        # slots rule: behind a concave obstacle, follow its boundary (controllers/bug.py)
+        self.follower = BoundaryFollower() if params.rule == "slots" else None
 
     def step(self, inbox: list[Message], readings: Readings) -> Command:
         d = self.brain.step(inbox, readings)
         p = self.params
+        goal = d.goal_step
+        if self.follower is not None and readings.walls:
+            around = self.follower.step(self.brain.aim, readings, p)
+            if around is not None:
+                goal = around
+        elif self.follower is not None:
+            self.follower.active = False
         avoid = self.avoid
         if self.escaping > 0 and self.escape is not None:
             self.escaping -= 1
             avoid = self.escape
-        f = avoid(d.goal_step, readings, p)
+        f = avoid(goal, readings, p)
         step = limit_step(f.step, d.keep, p.safe_link, p.speed)
-        if step == (0.0, 0.0):
+        if step == (0.0, 0.0) and not self.brain.anchored:
             back = pull_back(list(d.keep), p.safe_link, p.speed)
             if back is not None:  # a stretched edge: step back toward it, avoiding as ever
                 f = self.avoid(back, readings, p)
                 step = limit_step(f.step, d.keep, p.safe_link, p.speed)
-        want = math.hypot(*d.goal_step)
+        want = math.hypot(*goal)
         got = math.hypot(*step)
         if want > 0.05 and got < 0.1 * want:
             self.stuck += 1
@@ -63,4 +73,4 @@ class Robot:
                 self.escaping, self.stuck = ESCAPE_ROUNDS, 0
         else:
             self.stuck = 0
-        return Command(d.message, step, f.waited)
+        return Command(self.brain.moved(step), step, f.waited)

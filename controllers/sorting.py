@@ -15,6 +15,7 @@ from controllers.messages import (
     ANCESTOR_OPS,
     DELETE,
     INSERT,
+    JUMP,
     NAV_MAX,
     NAV_MIN,
     NONE,
@@ -23,13 +24,16 @@ from controllers.messages import (
     Message,
 )
 from controllers.readings import Readings, RobotParams, Vec
+from controllers.slots import ZERO, beside_gap, slot, theta_from, turn
 
 
 @dataclass(frozen=True, slots=True)
 class Decision:
     message: Message
     goal_step: Vec  # where the sorting rule wants to go this round, own frame, <= speed
-    keep: tuple[Vec, ...]  # tree neighbours (own frame) the step must stay in range of
+    # tree neighbours (own frame, slack for a position last heard some rounds ago) that the
+    # step must stay in range of
+    keep: tuple[tuple[float, float, float], ...]
 
 
 @dataclass(slots=True)
@@ -57,6 +61,10 @@ class SortingController:
         self.rng = rng
         self.round = 0
         self.heard: dict[int, tuple[Message, int]] = {}
+        # where each comm neighbour was when last heard (own frame, moved with my own
+        # steps since) and that round: a lost message hides its sender for a round or two
+        self._seen: dict[int, tuple[float, float, int]] = {}
+        self.age: dict[int, int] = {}
         # election / primary tree
         self.root: Key = self.key
         self.dist = 0
@@ -84,13 +92,80 @@ class SortingController:
         self._fresh_seq = 0
         self._fresh_round = 0
         self._hold = 0  # after a restart, choose no parent before this round
+        # slots rule: what I know of the path beyond my sensors, passed along it
+        self.slots = params.rule == "slots"
+        self.theta: float | None = None  # turn from my frame into the root's
+        self._theta_root: Key = self.key  # the root that theta refers to
+        self._theta_sum = (0.0, 0.0)  # weighted sum of theta samples, as a vector
+        self._last_nb: dict[int, Vec] = {}  # last round's readings: the time of a probe
+        self.probe_to = NONE
+        self.probe_at: Vec | None = None
+        self.succ_key: Key | None = None
+        self.to_min: Vec | None = None
+        self.to_max: Vec | None = None
+        self.length = 0
+        self._goal_est: Vec | None = None  # my slot, filtered over rounds (own frame)
+        self._lane_best = math.inf  # nearest I have come to my slot lately
+        self._lane_wait = 0  # rounds without getting nearer
+        self._lane_rounds = 0  # rounds left in the lane beside the line
+        self._lane_side = 0.0
+        self._off_path = 0  # rounds in a row off the main path
+        self._accepted_at = -100  # round I last accepted a request
         # experimental line-of-sight rule: on, and rounds an operation has been held up by it
         self._sight = params.line_of_sight
         self._sight_wait = 0
 
     # ------------------------------------------------------------------ round
+    @property
+    def in_lane(self) -> bool:
+        return self._lane_rounds > 0
+
+    @property
+    def anchored(self) -> bool:
+        """The min and the max hold still once the tree is built (SPEC §4.3): a stretched
+        edge to them is for the other end to shrink."""
+        return self.go and (self.parent == NONE or self.key == self.gmax)
+
+    def moved(self, step: Vec) -> Message:
+        """My own commanded step this round, and the message that goes out after it.
+
+        Remembered neighbours shift the other way. My vectors to the ends are corrected by
+        the step too: a receiver adds them to where it senses me next round, after this
+        step, so the chain along the path is exact instead of one round behind per hop.
+        """
+        sx, sy = step
+        if sx == 0.0 and sy == 0.0:
+            return self._message()
+        self._seen = {sn: (x - sx, y - sy, t) for sn, (x, y, t) in self._seen.items()}
+        if self._goal_est is not None:
+            self._goal_est = (self._goal_est[0] - sx, self._goal_est[1] - sy)
+        if self.slots and self.theta is not None:
+            wx, wy = turn(step, self.theta)
+            if self.to_min is not None:
+                self.to_min = (self.to_min[0] - wx, self.to_min[1] - wy)
+            if self.to_max is not None:
+                self.to_max = (self.to_max[0] - wx, self.to_max[1] - wy)
+        return self._message()
+
+    def _recall(self, readings: Readings) -> Readings:
+        """This round's comm neighbours, plus those heard within ``neighbour_memory`` rounds
+        at their last known place; ``age`` says how old each position is."""
+        now = self.round
+        seen = self._seen
+        for sn, (x, y) in readings.neighbours.items():
+            seen[sn] = (x, y, now)
+        horizon = now - self.p.neighbour_memory
+        self._seen = seen = {sn: v for sn, v in seen.items() if v[2] >= horizon}
+        self.age = {sn: now - v[2] for sn, v in seen.items()}
+        if len(seen) == len(readings.neighbours):
+            return readings
+        nb = {sn: (v[0], v[1]) for sn, v in seen.items()}
+        return Readings(nb, readings.discs, readings.walls)
+
     def step(self, inbox: list[Message], readings: Readings) -> Decision:
         self.round += 1
+        self.aim = ZERO  # where I am heading this round, own frame, not cut to one step
+        readings = self._recall(readings)
         for m in inbox:
             self.heard[m.sn] = (m, self.round)
         if self.round % 4 == 0:  # forgetting need not be exact to the round
@@ -102,6 +177,8 @@ class SortingController:
         msgs = {sn: m for sn, (m, _) in self.heard.items() if m.epoch == self.epoch}
         self.lagging = len(msgs) < len(self.heard)
 
+        if self.slots:
+            self._align(msgs, readings)
         if not self.go:
             self._elect(msgs, readings)
         if self.go:
@@ -110,6 +187,8 @@ class SortingController:
         if self.go:
             self._handshake(msgs, readings)
             self._feedback(msgs)
+            if self.slots:
+                self._chain(msgs, readings)
             goal, keep = self._motion(readings)
         else:
             goal, keep = self._toward(self.approach, readings), ()
@@ -137,6 +216,8 @@ class SortingController:
     def _freshness(self, msgs: dict[int, Message], rd: Readings) -> None:
         """Only the live root advances ``seq``; a robot whose seq stands still is cut off.
 
+        Every robot copies its parent's seq as it hears it, lower or higher: a new parent
+        deeper in the tree carries an older seq, and that is no sign of being cut off.
         A cut-off robot adopts a live neighbour whose seq is ahead of its own by more than
         ``seq_margin``. Its own descendants cannot be that far ahead (their seq is copied
         from it, a few rounds late at most), so adoption never closes a cycle. A robot cut
@@ -146,9 +227,9 @@ class SortingController:
             self.seq += 1
         else:
             pm = msgs.get(self.parent)
-            if pm is not None and pm.seq > self.seq:
-                self.seq = pm.seq
-        if self.seq > self._fresh_seq:
+            if pm is not None:
+                self.seq = self._newest_seq(pm)
+        if self.seq != self._fresh_seq:
             self._fresh_seq, self._fresh_round = self.seq, self.round
         silent = self.round - self._fresh_round
         self.stale = silent > self.p.stale_rounds
@@ -157,7 +238,11 @@ class SortingController:
         live = [
             m
             for m in msgs.values()
-            if m.go and not m.stale and m.root == self.root and m.seq > self.seq + self.p.seq_margin
+            if m.go
+            and not m.stale
+            and m.root == self.root
+            and m.seq > self.seq + self.p.seq_margin
+            and self.sn not in self._ancestors(m)  # a robot that just joined me is below me
         ]
         near = [
             (math.hypot(*rd.neighbours[m.sn]), m.sn, m) for m in live if self._in_reach(m.sn, rd)
@@ -168,6 +253,24 @@ class SortingController:
             self.switches += 1
         elif silent > self.p.stale_rounds + self.p.neighbour_timeout:
             self._restart(self.epoch + 1)
+
+    def _newest_seq(self, pm: Message) -> int:
+        """My parent's seq, or newer: the largest seq among my ancestors whose messages I
+        heard lately. Copied one hop per delivered message, the root's count can stand
+        still for rounds deep down a long path on a lossy bus; read off the farthest
+        ancestor I hear, it does not, while a subtree cut from the root still freezes
+        (its walk ends at the robot that is gone)."""
+        best = pm.seq
+        seen = {self.sn, pm.sn}
+        x = pm.parent
+        while x != NONE and x not in seen:
+            seen.add(x)
+            m = self._fresh(x)
+            if m is None:
+                break
+            best = max(best, m.seq)
+            x = m.parent
+        return best
 
     def _attach(self, m: Message) -> None:
         self.parent, self.root, self.dist = m.sn, m.root, m.dist + 1
@@ -222,8 +325,11 @@ class SortingController:
         for sn, m in msgs.items():
             if m.go and sn != self.parent:
                 continue  # a moving tree's hop counts are no longer BFS distances
-            if sn not in rd.neighbours:
-                continue  # heard a while ago, out of range now (a re-election after moving)
+            if sn not in rd.neighbours and sn != self.parent:
+                # heard a while ago, out of range now (a re-election after moving); my own
+                # parent stays until the neighbour timeout, as a lost message or two must
+                # not split the tree
+                continue
             cand = (m.root, m.dist + 1, sn)
             if cand < best:
                 best = cand
@@ -239,6 +345,7 @@ class SortingController:
         self.sub_max = max([self.key, *(msgs[c].sub_max for c in self.children)])
         self.complete = (
             agree
+            and (self.theta is not None or not self.slots)  # slots: frames aligned first
             and self.stable >= self.p.settle_rounds
             and all(msgs[c].complete for c in self.children)
         )
@@ -273,6 +380,199 @@ class SortingController:
                     self.fparent = c
                     break
 
+    # ------------------------------------------------------------ slots rule
+    def _fresh(self, sn: int) -> Message | None:
+        got = self.heard.get(sn)
+        if got is None or got[1] < self.round - self.p.fresh_rounds:
+            return None
+        m = got[0]
+        return m if m.epoch == self.epoch and m.root == self.root else None
+
+    def _align(self, msgs: dict[int, Message], rd: Readings) -> None:
+        """Learn my turn into the root's frame from neighbours' probes of me, and probe a
+        neighbour in turn (first those without a theta). A probe was measured when its
+        message was sent, so it pairs with my reading of the prober from the round before;
+        during the election nobody moves, and later only pairs that barely changed count.
+        Each pair gives a sample; theta is their circular mean weighted by the squared
+        distance to the prober, as a bearing to a far robot is the least noisy."""
+        if self._theta_root != self.root:
+            self.theta, self._theta_root, self._theta_sum = None, self.root, (0.0, 0.0)
+        if self.key == self.root:
+            self.theta = 0.0
+        else:
+            for sn in sorted(msgs):
+                m = msgs[sn]
+                if (
+                    m.probe_to != self.sn
+                    or m.theta is None
+                    or m.probe_at is None
+                    or m.root != self.root
+                    or self.heard[sn][1] != self.round
+                ):
+                    continue
+                before = self._last_nb.get(sn)
+                now = rd.neighbours.get(sn)
+                if before is None or now is None:
+                    continue
+                still = not (self.go or m.go) or math.dist(before, now) < self.p.still
+                if not still:
+                    continue
+                sample = theta_from(before, m.probe_at, m.theta)
+                if sample is None:
+                    continue
+                w = before[0] ** 2 + before[1] ** 2
+                c, s = self._theta_sum
+                self._theta_sum = (c + w * math.cos(sample), s + w * math.sin(sample))
+                self.theta = math.atan2(self._theta_sum[1], self._theta_sum[0])
+        self.probe_to, self.probe_at = NONE, None
+        if self.theta is not None:
+            near = [sn for sn, m in msgs.items() if m.root == self.root and sn in rd.neighbours]
+            want = sorted(sn for sn in near if msgs[sn].theta is None) or sorted(near)
+            if want:
+                self.probe_to = want[self.round % len(want)]
+                self.probe_at = rd.neighbours[self.probe_to]
+        self._last_nb = dict(rd.neighbours)
+
+    def _walk(self, first: int, down: bool, rd: Readings) -> tuple[Message, int] | None:
+        """The farthest robot I sense along the tree from ``first`` (my parent, or my path
+        successor with ``down``), following the parent (successor) pointers of the
+        messages I heard, and its hop count from me: rank, length and the vectors to the
+        ends then travel many hops a round, not one, and cross fewer noisy hops."""
+        nb = rd.neighbours
+        m = self._fresh(first)
+        if m is None or first not in nb:
+            return None
+        hops, seen = 1, {self.sn, first}
+        while True:
+            nxt = m.fparent if down else m.parent
+            if nxt == NONE or nxt in seen or nxt not in nb:
+                return m, hops
+            n = self._fresh(nxt)
+            if n is None or not n.go or (down and not n.on_path):
+                return m, hops
+            seen.add(nxt)
+            m, hops = n, hops + 1
+
+    def _chain(self, msgs: dict[int, Message], rd: Readings) -> None:
+        """Rank, path length and vectors to both ends in the root's frame, from the
+        farthest robots I sense up and down the tree. Unknown (None / 0) where the chain
+        is cut."""
+        nb = rd.neighbours
+        self._off_path = 0 if self.on_path else self._off_path + 1
+        fm = self._fresh(self.fparent) if self.fparent != NONE else None
+        self.succ_key = fm.key if fm is not None else None
+        th = self.theta
+        self.to_min = None
+        if self.parent == NONE:
+            self.to_min = ZERO
+        else:
+            up = self._walk(self.parent, False, rd)
+            if up is not None:
+                a, hops = up
+                self.dist = a.dist + hops
+                if a.to_min is not None and th is not None:
+                    ex, ey = turn(nb[a.sn], th)
+                    self.to_min = (ex + a.to_min[0], ey + a.to_min[1])
+        self.to_max, self.length = None, 0
+        if self.key == self.gmax:
+            self.to_max, self.length = ZERO, self.dist + 1
+        elif self.on_path and fm is not None and fm.parent == self.sn:
+            down = self._walk(self.fparent, True, rd)
+            if down is not None:
+                z, _ = down
+                self.length = z.length
+                if z.to_max is not None and th is not None:
+                    ex, ey = turn(nb[z.sn], th)
+                    self.to_max = (ex + z.to_max[0], ey + z.to_max[1])
+
+    def _slot_goal(self) -> Vec | None:
+        """My slot on the min-max segment, if I know my rank, the length and both ends."""
+        n, k = self.length, self.dist
+        if self.to_min is None or self.to_max is None or self.theta is None:
+            return None
+        if n < 3 or not 0 < k < n - 1:
+            return None
+        gx, gy = turn(slot(self.to_min, self.to_max, k, n), -self.theta)
+        # A slot does not move once the path is sorted, but its estimate carries the
+        # sensing noise of the hops it was chained over: a change of more than
+        # ``goal_jump`` is news and is taken at once; a smaller one is averaged over
+        # rounds, and within ``deadband`` of it I hold still, rather than jitter forever.
+        est = self._goal_est
+        p = self.p
+        if est is None or math.hypot(gx - est[0], gy - est[1]) > p.goal_jump:
+            est = (gx, gy)
+        else:
+            a = p.goal_smoothing
+            est = (est[0] + a * (gx - est[0]), est[1] + a * (gy - est[1]))
+        self._goal_est = est
+        if math.hypot(*est) < p.deadband:
+            return ZERO
+        return est
+
+    def _ancestors(self, m: Message) -> set[int]:
+        """``m``'s ancestors as far as the messages I heard lately tell."""
+        out: set[int] = set()
+        x = m.parent
+        while x != NONE and x not in out:
+            out.add(x)
+            if x == self.sn:
+                break  # I know my own parent better than any message does
+            n = self._fresh(x)
+            if n is None:
+                break
+            x = n.parent
+        return out
+
+    def _may_jump(self) -> bool:
+        """Off the path by every sign I have: my convergecast says so, has said so for a
+        few rounds, I accepted no one lately, and no path robot I hear names me as its
+        parent (lost messages can leave my subtree maximum stale)."""
+        if self.on_path or self._off_path < 3:
+            return False
+        if self.round - self._accepted_at <= self.p.jump_lock:
+            return False  # an insertion I accepted may have made me a path robot already
+        for m, _ in self.heard.values():
+            if m.parent == self.sn and (m.on_path or m.sub_max == self.gmax):
+                return False
+        return True
+
+    def _jump(self, msgs: dict[int, Message], rd: Readings, pm: Message | None) -> int | None:
+        """The path robot to jump to: the largest key below mine among the path robots I
+        hear and can reach, if it is nearer my place than my parent is. I am off the path,
+        so no path robot is in my subtree and the jump cannot close a cycle; to be sure my
+        own view is not stale, I must have been off the path a few rounds and not have
+        accepted a request lately."""
+        if not self._may_jump():
+            return None
+        best: Message | None = None
+        bracket: Message | None = None
+        for sn in msgs:
+            m = self._fresh(sn)
+            if (
+                m is None
+                or not (m.go and m.on_path and m.key < self.key)
+                or sn == self.parent
+                or m.requesting
+                or (m.succ_key is not None and m.succ_key < m.key)  # about to be repaired
+                or not self._in_reach(sn, rd, True, True)
+                or self.sn in self._ancestors(m)
+            ):
+                continue
+            brackets_me = m.succ_key is not None and self.key < m.succ_key
+            if brackets_me and (bracket is None or m.key > bracket.key):
+                bracket = m
+            if best is None or m.key > best.key:
+                best = m
+        best = bracket or best
+        if best is None:
+            return None
+        parent_ok = pm is not None and pm.on_path and pm.key < self.key
+        if parent_ok and best.key <= pm.key:
+            return None  # my parent is already the nearest below me that I can reach
+        if parent_ok and pm.succ_key is not None and self.key < pm.succ_key:
+            return None  # I am where I belong: between my parent and its successor
+        return best.sn
+
     # -------------------------------------------------------------- handshake
     def _handshake(self, msgs: dict[int, Message], rd: Readings) -> None:
         switched = False
@@ -281,7 +581,9 @@ class SortingController:
             tm = msgs.get(req.target)
             if tm is not None and tm.accept_to == self.sn and tm.accept_id == req.rid:
                 self.request = None
-                if self._valid(req.op, req.target, msgs, rd):  # with sight as requested
+                # never under a robot that, by its own fresh message, is below me
+                safe = self.sn not in self._ancestors(tm)
+                if safe and self._valid(req.op, req.target, msgs, rd):  # with sight as asked
                     self.parent = req.target
                     self.switches += 1
                     switched = True
@@ -301,10 +603,20 @@ class SortingController:
 
         if switched or self.request is not None or self.accepted is not None:
             return
+        if self.slots and self.on_path and self.round >= self.quiet_until:
+            # repairs of the path itself come before serving branch robots: a path robot
+            # kept busy accepting requests never fixes the inversion they all depend on
+            own = self._candidates(msgs, rd)
+            if any(op == DELETE for op, _ in own):
+                choice = self._choose(msgs, rd)
+                if choice is not None:
+                    self.request = _Request(choice[1], choice[0], self.round, self.round)
+                    return
         for sn in sorted(msgs):
             m = msgs[sn]
             if m.request_to == self.sn and self._can_accept(m, msgs, rd):
                 self.accepted = _Accepted(sn, m.request_id, self.round)
+                self._accepted_at = self.round
                 return
         self.approach = NONE
         if self.round < self.quiet_until or self.parent == NONE:
@@ -322,7 +634,7 @@ class SortingController:
             return False
         if not strict:
             return True
-        if math.hypot(*rel) > self.p.safe_link:
+        if math.hypot(*rel) + self.age.get(sn, 0) * self.p.speed > self.p.safe_link:
             return False
         return not (sight and self._sight) or self._in_sight(sn, rel, rd)
 
@@ -353,9 +665,13 @@ class SortingController:
     ) -> list[tuple[int, int]]:
         """Operations whose conditions hold now, in order of preference, as (op, target)."""
         pm = self._peer(self.parent, msgs)
-        if pm is None or not pm.on_path:
-            return []
         out: list[tuple[int, int]] = []
+        if self.slots and strict:
+            target = self._jump(msgs, rd, pm)
+            if target is not None:
+                out.append((JUMP, target))
+        if pm is None or not pm.on_path:
+            return out
         gm = self._peer(pm.parent, msgs) if pm.parent != NONE else None
         grand_ok = gm is not None and gm.on_path and self._in_reach(gm.sn, rd, strict, True)
         siblings = [
@@ -411,6 +727,16 @@ class SortingController:
         return held[0]  # sight stays off until this request is over
 
     def _valid(self, op: int, target: int, msgs: dict[int, Message], rd: Readings) -> bool:
+        if op == JUMP:  # still off the path, and the target still a path robot below me
+            m = self._fresh(target)
+            return (
+                self._may_jump()
+                and m is not None
+                and m.on_path
+                and m.key < self.key
+                and self._in_reach(target, rd)
+                and self.sn not in self._ancestors(m)
+            )
         return (op, target) in self._candidates(msgs, rd)
 
     def _can_accept(self, m: Message, msgs: dict[int, Message], rd: Readings) -> bool:
@@ -420,6 +746,16 @@ class SortingController:
             return False
         if m.request_op in SIBLING_OPS:
             return self.parent != NONE and m.parent == self.parent
+        if m.request_op == JUMP:  # I am on the path, the requester is not and is above me
+            me = self._message()
+            return (
+                self.on_path
+                and not m.on_path
+                and m.sub_max < self.gmax
+                and self.key < m.key
+                and m.sn not in (self.parent, self.fparent)
+                and m.sn not in self._ancestors(me)  # not, as far as I can tell, above me
+            )
         if m.request_op in ANCESTOR_OPS:
             pm = msgs.get(m.parent)
             return pm is not None and pm.parent == self.sn and not pm.requesting
@@ -434,7 +770,8 @@ class SortingController:
         if self.accepted is not None:
             tree.add(self.accepted.child)
         tree.discard(NONE)
-        keep = tuple(nb[sn] for sn in tree if sn in nb)
+        speed = self.p.speed
+        keep = tuple((*nb[sn], self.age.get(sn, 0) * speed) for sn in tree if sn in nb)
         if self.parent == NONE or self.key == self.gmax:
             return (0.0, 0.0), keep  # the min and the max hold still
         pp = nb.get(self.parent)
@@ -444,14 +781,19 @@ class SortingController:
         if target != NONE and target in nb:
             gx, gy = self._toward(target, rd)
         elif self.on_path:
-            fp = nb.get(self.fparent)
-            if fp is None:
-                return (0.0, 0.0), keep
-            gx, gy = (pp[0] + fp[0]) / 2, (pp[1] + fp[1]) / 2
-            if self.p.goal_pairs > 1:
-                gx, gy = self._wide_goal(rd, (gx, gy))
+            goal = self._slot_goal() if self.slots else None
+            if goal is not None:
+                gx, gy = self._by_lane(goal, rd)
+            else:
+                fp = nb.get(self.fparent)
+                if fp is None:
+                    return (0.0, 0.0), keep
+                gx, gy = (pp[0] + fp[0]) / 2, (pp[1] + fp[1]) / 2
+                if self.p.goal_pairs > 1:
+                    gx, gy = self._wide_goal(rd, (gx, gy))
         else:
-            gx, gy = self._beside_parent(pp, nb)
+            gx, gy = self._waiting_point(pp, nb) if self.slots else self._beside_parent(pp, nb)
+        self.aim = (gx, gy)
         n = math.hypot(gx, gy)
         if n > self.p.speed:
             gx, gy = gx / n * self.p.speed, gy / n * self.p.speed
@@ -489,6 +831,72 @@ class SortingController:
             sy += (a[1] + b[1]) / 2
             n += 1
         return sx / n, sy / n
+
+    def _by_lane(self, goal: Vec, rd: Readings) -> Vec:
+        """Slots rule: the way to my slot, through a lane beside the line when the straight
+        way makes no progress.
+
+        On a line a disc cannot pass its neighbour: a robot that ends up on the wrong side
+        of one, or behind a row of them, makes no progress however it turns. Then it steps
+        out to a lane ``lane`` off the line (the freer side), travels along it to beside
+        its slot, and merges in from the side, where its neighbours are a whole spacing
+        away.
+        """
+        d = math.hypot(*goal)
+        if d < self._lane_best - self.p.lane_progress:
+            self._lane_best, self._lane_wait = d, 0
+        else:
+            self._lane_wait += 1
+        if self._lane_rounds == 0 and self._lane_wait >= self.p.lane_patience and d > 1.0:
+            self._lane_rounds, self._lane_side = self.p.lane_rounds, 0.0
+        if self._lane_rounds == 0 or self.to_min is None or self.to_max is None:
+            return goal
+        self._lane_rounds -= 1
+        ax, ay = turn(
+            (self.to_max[0] - self.to_min[0], self.to_max[1] - self.to_min[1]), -self.theta
+        )
+        norm = math.hypot(ax, ay)
+        if norm < 1e-9:
+            return goal
+        ax, ay = ax / norm, ay / norm
+        nx, ny = -ay, ax
+        mx, my = -goal[0], -goal[1]  # me, relative to my slot
+        along, across = mx * ax + my * ay, mx * nx + my * ny
+        if self._lane_side == 0.0:
+            if abs(across) < 0.5:
+                self._lane_side = self._freer_side((nx, ny), rd)
+            else:
+                self._lane_side = 1.0 if across > 0 else -1.0
+        lane = self._lane_side * self.p.lane
+        if abs(along) < 0.3:  # beside my slot: merge in
+            self._lane_rounds = 0
+            self._lane_best, self._lane_wait = d, 0
+            return goal
+        # out into the lane first, blending into travel along it: the farther from the
+        # lane, the less of the step goes along (no switching back and forth)
+        off = lane - across
+        w = max(0.0, min(1.0, 1.0 - abs(off) / 1.2))
+        return (-ax * along * w + nx * off, -ay * along * w + ny * off)
+
+    def _freer_side(self, n: Vec, rd: Readings) -> float:
+        """+1 or -1 along ``n``: the side with fewer sensed discs and boundary points."""
+        score = 0.0
+        for x, y in rd.discs:
+            score += 1.0 if x * n[0] + y * n[1] > 0 else -1.0
+        for seg in rd.walls:
+            for x, y in (seg.a, seg.b):
+                score += 2.0 if x * n[0] + y * n[1] > 0 else -2.0
+        return -1.0 if score > 0 else 1.0
+
+    def _waiting_point(self, pp: Vec, nb: dict[int, Vec]) -> Vec:
+        """Slots rule: a branch robot between its parent and the parent's successor in key
+        order waits beside the middle of that edge, where it will be inserted."""
+        pm = self.heard[self.parent][0]
+        succ = nb.get(pm.fparent) if pm.on_path and pm.fparent != NONE else None
+        bracketed = pm.succ_key is not None and pm.key < self.key < pm.succ_key
+        if succ is not None and bracketed:
+            return beside_gap(pp, succ, self.p.beside)
+        return self._beside_parent(pp, nb)
 
     def _beside_parent(self, pp: Vec, nb: dict[int, Vec]) -> Vec:
         """A branch robot waits beside its parent, off the local line of the path, so that
@@ -535,4 +943,12 @@ class SortingController:
             epoch=self.epoch,
             seq=self.seq,
             stale=self.stale,
+            succ_key=self.succ_key if self.slots else None,
+            # theta refers to the root it was learnt for; the election may just have moved on
+            theta=self.theta if self.slots and self._theta_root == self.root else None,
+            probe_to=self.probe_to if self._theta_root == self.root else NONE,
+            probe_at=self.probe_at if self._theta_root == self.root else None,
+            to_min=self.to_min if self.slots else None,
+            to_max=self.to_max if self.slots else None,
+            length=self.length if self.slots else 0,
         )

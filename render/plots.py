@@ -19,7 +19,13 @@ def mode_of(r: dict) -> str:
     else:
         name = "none (solid discs)" if r.get("solid", True) else "none (point robots)"
     pairs = r.get("goal_pairs", 1)
-    return name if pairs == 1 else f"{name}, goal pairs {pairs}"
+    if pairs != 1:
+        name = f"{name}, goal pairs {pairs}"
+    if r.get("rule", "paper") != "paper":
+        name = f"{name}, rule {r['rule']}"
+    if r.get("until") == "line":
+        name = f"{name}, until line"
+    return name
 
 
 def load_results(paths: list[str | Path]) -> list[dict]:

@@ -16,7 +16,7 @@ from sim.loop import Simulation
 from sim.world import World
 
 
-def bench_scenario(n: int, seed: int = 0) -> sc.Scenario:
+def bench_scenario(n: int, seed: int = 0, avoidance: str = "none") -> sc.Scenario:
     side = 100.0 * math.sqrt(n / 60.0)  # constant density: the paper's 60 robots in 100 x 100
     return sc.from_dict(
         {
@@ -24,7 +24,7 @@ def bench_scenario(n: int, seed: int = 0) -> sc.Scenario:
             "seed": seed,
             "world": {"size": [side, side]},
             "robots": {"count": n, "fit_line": False},
-            "avoidance": {"method": "none"},
+            "avoidance": {"method": avoidance},
         },
         source=f"bench-{n}",
     )
@@ -55,35 +55,75 @@ def bare_pymunk(sim: Simulation, rounds: int, rng: np.random.Generator) -> float
     return time.perf_counter() - t0
 
 
-def main(sizes: list[int], rounds: int) -> int:
+def peak_rss_mb() -> float:
+    """The process's peak resident memory so far (Linux reports KiB)."""
+    import resource
+
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def measure(n: int, avoidance: str, rounds: int) -> dict:
+    """One row: ``rounds`` rounds after the election, and bare pymunk on the same discs."""
+    sim = Simulation(bench_scenario(n, avoidance=avoidance))
+    while sim.election_round is None and sim.round < 2000:
+        sim.step()
+    sim.timing = dict.fromkeys(sim.timing, 0.0)
+    t0 = time.perf_counter()
+    nbrs = 0.0
+    for _ in range(rounds):
+        sim.step()
+        nbrs += sim.neighbour_count / rounds
+    wall = time.perf_counter() - t0
+    rr = n * rounds
+    per = wall / rr * 1e6
+    bare = bare_pymunk(sim, rounds, np.random.default_rng(0)) / rr * 1e6
+    tm = sim.timing
+    return {
+        "n": n,
+        "avoidance": avoidance,
+        "rounds": rounds,
+        "robot_rounds_per_s": round(rr / wall, 1),
+        "us_per_robot_round": round(per, 3),
+        "bare_pymunk_us_per_robot_round": round(bare, 3),
+        "ratio_to_bare": round(per / bare, 2),
+        "peak_rss_mb": round(peak_rss_mb(), 1),
+        "physics_share": round(tm["physics"] / wall, 3),
+        "controllers_share": round(tm["controllers"] / wall, 3),
+        "neighbours": round(nbrs, 1),
+    }
+
+
+def main(
+    sizes: list[int], rounds: int, avoidances: list[str] | None = None, json_out: str | None = None
+) -> int:
+    avoidances = avoidances or ["none", "fgm"]
     print(f"rounds per size: {rounds} (after the election, so robots move)")
     print(
-        f"{'n':>6} {'robot-rounds/s':>15} {'us/robot-round':>15} {'vs n=' + str(sizes[0]):>8} "
-        f"{'physics':>8} {'controllers':>12} {'bare pymunk us/rr':>18} {'ratio':>6} "
-        f"{'neighbours':>10}"
+        f"{'n':>6} {'avoidance':>9} {'robot-rounds/s':>15} {'us/robot-round':>15} "
+        f"{'vs n=' + str(sizes[0]):>8} {'physics':>8} {'controllers':>12} "
+        f"{'bare pymunk us/rr':>18} {'ratio':>6} {'neighbours':>10} {'peak MB':>8}"
     )
-    base = None
-    for n in sizes:
-        sim = Simulation(bench_scenario(n))
-        while sim.election_round is None and sim.round < 2000:
-            sim.step()
-        sim.timing = dict.fromkeys(sim.timing, 0.0)
-        t0 = time.perf_counter()
-        nbrs = 0.0
-        for _ in range(rounds):
-            sim.step()
-            nbrs += sim.neighbour_count / rounds
-        wall = time.perf_counter() - t0
-        rr = n * rounds
-        per = wall / rr * 1e6
-        base = base or per
-        bare = bare_pymunk(sim, rounds, np.random.default_rng(0)) / rr * 1e6
-        tm = sim.timing
-        print(
-            f"{n:>6} {rr / wall:>15.0f} {per:>15.1f} {per / base:>8.2f} "
-            f"{tm['physics'] / wall:>8.0%} {tm['controllers'] / wall:>12.0%} "
-            f"{bare:>18.2f} {per / bare:>6.1f} {nbrs:>10.1f}"
-        )
+    rows = []
+    for avoidance in avoidances:
+        base = None
+        for n in sizes:
+            row = measure(n, avoidance, rounds)
+            rows.append(row)
+            per = row["us_per_robot_round"]
+            base = base or per
+            print(
+                f"{n:>6} {avoidance:>9} {row['robot_rounds_per_s']:>15.0f} {per:>15.1f} "
+                f"{per / base:>8.2f} {row['physics_share']:>8.0%} "
+                f"{row['controllers_share']:>12.0%} "
+                f"{row['bare_pymunk_us_per_robot_round']:>18.2f} {row['ratio_to_bare']:>6.1f} "
+                f"{row['neighbours']:>10.1f} {row['peak_rss_mb']:>8.0f}"
+            )
+    if json_out:
+        import json
+
+        from sim.result import write_atomic
+
+        write_atomic(json_out, json.dumps(rows, indent=1) + "\n")
     return 0
 
 

@@ -29,11 +29,15 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--avoidance", choices=["none", "fgm"])
     run.add_argument("--max-rounds", type=int)
     run.add_argument("--goal-pairs", type=int, help="sorting.goal_pairs (1: the paper's rule)")
+    run.add_argument("--rule", choices=["paper", "slots"], help="sorting.rule")
+    run.add_argument("--until", choices=["goal", "line"], help="stop.until")
     val = sub.add_parser("validate", help="check a scenario file")
     val.add_argument("scenario")
     bench = sub.add_parser("bench", help="measure per-round cost against bare pymunk")
     bench.add_argument("--sizes", default="60,250,1000")
     bench.add_argument("--rounds", type=int, default=100)
+    bench.add_argument("--avoidance", default="none,fgm", help="comma-separated: none, fgm")
+    bench.add_argument("--json", help="write the rows here as JSON")
     bench.add_argument(
         "--render", action="store_true", help="instead: the cost of a GIF on paper-60, 1000 rounds"
     )
@@ -45,6 +49,15 @@ def _parser() -> argparse.ArgumentParser:
     t1.add_argument(
         "--goal-pairs", type=int, default=1, help="sorting.goal_pairs (1: the paper's rule)"
     )
+    t1.add_argument(
+        "--rule", choices=["paper", "slots"], default="paper", help="sorting.rule (the paper's)"
+    )
+    ru = sub.add_parser("rules", help="sorting rules side by side on the paper scenarios")
+    ru.add_argument("--seeds", default="0:20", help="A:B is seeds A..B-1")
+    ru.add_argument("--sizes", default="15,30,45,60", help="paper scenarios by size")
+    ru.add_argument("--out", default="out/rules", help="folder for the runs and the table")
+    ru.add_argument("--workers", type=int, default=None)
+    ru.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler")
     sw = sub.add_parser("sweep", help="seeded runs on a process pool or a Dask cluster")
     sw.add_argument("scenarios", nargs="+")
     sw.add_argument("--seeds", default="0:10", help="A:B is seeds A..B-1")
@@ -58,6 +71,9 @@ def _parser() -> argparse.ArgumentParser:
     sw.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler")
     sw.add_argument(
         "--goal-pairs", help="sorting.goal_pairs, one or a comma list (default: the file's)"
+    )
+    sw.add_argument(
+        "--rule", help="sorting.rule: paper, slots or paper,slots (default: the file's)"
     )
     pl = sub.add_parser("plot", help="rounds and contacts vs number of robots, from results")
     pl.add_argument("results", nargs="+", help="result JSON files or folders of them")
@@ -84,6 +100,10 @@ def _load(path: str, args: argparse.Namespace | None = None):
         over["stop.max_rounds"] = args.max_rounds
     if args.goal_pairs is not None:
         over["sorting.goal_pairs"] = args.goal_pairs
+    if args.rule is not None:
+        over["sorting.rule"] = args.rule
+    if args.until is not None:
+        over["stop.until"] = args.until
     if over:
         try:
             s = s.with_overrides(**over)
@@ -111,9 +131,16 @@ def summary(r) -> str:
     sorted_at = f", sorted at {r.sorted_round}" if r.sorted_round is not None else ""
     clear = f"{r.min_clearance:.3f}" if r.min_clearance is not None else "n/a"
     pairs = f" goal_pairs={r.goal_pairs}" if r.goal_pairs != 1 else ""
+    line = r.line
+    formed = (
+        f"; line formed at {line['round']}"
+        if line.get("round") is not None
+        else f"; no line (off by {line.get('error_max', 0.0):.2f})"
+    )
     return (
-        f"{r.scenario} seed={r.seed} avoidance={r.avoidance}{pairs} n={r.n}: {state} after "
-        f"{r.rounds} rounds{sorted_at}; contacts robot-robot={r.contacts['robot_robot']} "
+        f"{r.scenario} seed={r.seed} rule={r.rule} avoidance={r.avoidance}{pairs} n={r.n}: "
+        f"{state} after {r.rounds} rounds{sorted_at}{formed}; "
+        f"contacts robot-robot={r.contacts['robot_robot']} "
         f"robot-obstacle={r.contacts['robot_obstacle']}; min clearance {clear}; "
         f"lower bound {r.lower_bound_rounds}; {r.wall_time_s:.2f} s"
     )
@@ -149,7 +176,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     print(summary(result))
     if stop.signum is not None:
         return 128 + stop.signum
-    return EXIT_CONVERGED if result.converged else EXIT_NOT_CONVERGED
+    return EXIT_CONVERGED if result.finished else EXIT_NOT_CONVERGED
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
@@ -177,11 +204,25 @@ def main(argv: Sequence[str] | None = None) -> int:
 
             if args.render:
                 return render_cost()
-            return bench_main([int(x) for x in args.sizes.split(",")], args.rounds)
+            try:
+                sizes = [int(x) for x in args.sizes.split(",")]
+            except ValueError:
+                raise ScenarioError("bench", "a comma list of integers", "--sizes") from None
+            methods = args.avoidance.split(",")
+            if any(m not in ("none", "fgm") for m in methods) or min(sizes) < 2:
+                key = "--sizes" if min(sizes) < 2 else "--avoidance"
+                raise ScenarioError("bench", "sizes >= 2; methods none, fgm", key)
+            return bench_main(sizes, args.rounds, methods, args.json)
         if args.command == "table1":
             from sim.table1 import main as table1_main
 
-            return table1_main(args.seeds, args.workers, args.out, args.scheduler, args.goal_pairs)
+            return table1_main(
+                args.seeds, args.workers, args.out, args.scheduler, args.goal_pairs, args.rule
+            )
+        if args.command == "rules":
+            from sim.rules import main as rules_main
+
+            return rules_main(args.seeds, args.sizes, args.out, args.workers, args.scheduler)
         if args.command == "sweep":
             from sim.sweep import main as sweep_main
 
@@ -193,6 +234,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 args.workers,
                 args.scheduler,
                 args.goal_pairs,
+                args.rule,
             )
         if args.command == "plot":
             from render.plots import plot

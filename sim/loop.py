@@ -29,6 +29,7 @@ class RoundInfo:
     sorted: bool
     converged: bool
     electing: bool
+    line_formed: bool = False
 
 
 class Simulation:
@@ -48,9 +49,16 @@ class Simulation:
             clearance=s.avoidance.margin,
             line_of_sight=s.avoidance.line_of_sight,
             goal_pairs=s.sorting.goal_pairs,
+            rule=s.sorting.rule,
         )
         self.world = World(
-            s.world.size, r.radius, s.physics.solid, s.physics.round_dt, s.physics.substeps, r.speed
+            s.world.size,
+            r.radius,
+            s.physics.solid,
+            s.physics.round_dt,
+            s.physics.substeps,
+            r.speed,
+            obstacle_clearance=lambda pts: obstacles.obstacle_clearance(pts, s),
         )
         for ob in s.obstacles:
             if ob.circle is not None:
@@ -95,6 +103,9 @@ class Simulation:
         self._was_connected = True
         self._events = sorted(s.events, key=lambda e: e.round)
         self._path: list[int] = []
+        self.line: dict[str, float | int | bool | None] = {}
+        self.line_round: int | None = None
+        self.line_formed = False
         self.timing = dict.fromkeys(("sensing", "controllers", "bus", "physics", "metrics"), 0.0)
 
     def _add(self, rid: int, value: float, pos, heading: float) -> None:
@@ -130,29 +141,57 @@ class Simulation:
                 self.world.remove_robot(rid)
                 self.bus.forget(rid)
             if gone:
-                self._warn_if_split(gone)
+                self._warn_if_split(f"removing {gone}")
+            if gone or ev.add:
+                self._after_event = True
             for spec in ev.add:
-                at = self._free_spot(np.asarray(spec.position, dtype=float))
-                if not np.allclose(at, spec.position):
-                    self.warnings.append(
-                        f"round {self.round}: robot {spec.id} added at "
-                        f"({at[0]:.2f}, {at[1]:.2f}), the nearest free spot to "
-                        f"({spec.position[0]:g}, {spec.position[1]:g})"
-                    )
+                if spec.beside_rank is not None:
+                    by_key = sorted(self.robots, key=lambda rid: (self.values[rid], rid))
+                    near = self.positions_by_id()[by_key[spec.beside_rank]]
+                    gap = 2 * self.params.radius + 2 * self.scenario.avoidance.margin
+                    want = near + np.array([gap, 0.0])
+                    at = self._free_spot(want)
+                else:
+                    want = np.asarray(spec.position, dtype=float)
+                    at = self._free_spot(want)
+                    if not np.allclose(at, want):
+                        self.warnings.append(
+                            f"round {self.round}: robot {spec.id} added at "
+                            f"({at[0]:.2f}, {at[1]:.2f}), the nearest free spot to "
+                            f"({want[0]:g}, {want[1]:g})"
+                        )
                 heading = float(
                     np.random.default_rng([self.scenario.seed, spec.id, 2]).uniform(
                         -math.pi, math.pi
                     )
                 )
                 self._add(spec.id, spec.value, at, heading)
+                self._added.append(spec.id)
                 self.travel.setdefault(spec.id, 0.0)
 
-    def _warn_if_split(self, gone: list[int]) -> None:
-        """A removal that cuts the communication graph leaves groups no algorithm can join."""
+    def _check_fit(self) -> None:
+        """After robots come or go, the line between the new min and max may no longer
+        have room for every disc (SPEC §4.3): say so instead of silently jamming."""
+        keys = self.keys()
+        if len(keys) < 2:
+            return
+        by_key = sorted(keys, key=keys.__getitem__)
+        pos = self.positions_by_id()
+        d = float(np.hypot(*(pos[by_key[0]] - pos[by_key[-1]])))
+        need = line_length_needed(len(keys), self.params.radius, self.scenario.avoidance.margin)
+        if d < need - 1e-9:
+            self.feasible = False
+            self.warnings.append(
+                f"round {self.round}: min-max distance {d:.1f} is below {need:.1f}: "
+                f"the {len(keys)} robots cannot fit on one line"
+            )
+
+    def _warn_if_split(self, what: str) -> None:
+        """An event that cuts the communication graph leaves groups no algorithm can join."""
         sizes = components(self.world.positions(), self.params.comm_range)
         if len(sizes) > 1:
             self.warnings.append(
-                f"round {self.round}: removing {gone} splits the communication graph into "
+                f"round {self.round}: {what} splits the communication graph into "
                 f"groups of {', '.join(map(str, sizes))} robots"
             )
 
@@ -183,7 +222,13 @@ class Simulation:
         clock = time.perf_counter
         t0 = clock()
         self.round += 1
+        self._after_event = False
+        self._added: list[int] = []
         self._apply_events()
+        if self._after_event:
+            self._check_fit()
+            if self._added:
+                self._warn_if_split(f"adding {self._added}")
         w, p = self.world, self.params
         ids = list(w.ids)
         pos = w.positions()
@@ -201,7 +246,7 @@ class Simulation:
             self.disconnections += 1
         self._was_connected = connected
 
-        inboxes = self.bus.deliver()
+        inboxes = self.bus.deliver(ids, comm_pairs)
         readings = read_all(
             ids,
             pos,
@@ -212,13 +257,14 @@ class Simulation:
             self.scenario.sensing.noise,
             self._sense_rng,
             self._sense_walls(pos, heads),
+            heard={rid: {m.sn for m in msgs} for rid, msgs in inboxes.items()},
         )
         t1 = clock()
         cmds = [
             self.robots[rid].step(inboxes.get(rid, []), readings[i]) for i, rid in enumerate(ids)
         ]
         t2 = clock()
-        self.bus.send(ids, [c.message for c in cmds], comm_pairs)
+        self.bus.send(ids, [c.message for c in cmds])
         self.neighbour_count = 2 * len(comm_pairs) / max(1, len(ids))
         t3 = clock()
 
@@ -247,15 +293,20 @@ class Simulation:
     def _sense_walls(self, pos: np.ndarray, heads: np.ndarray) -> list[list[Segment]]:
         """Boundary and obstacle edges within sense range, in each robot's own frame."""
         segs = self._segments
-        near = obstacles.distance_to_segments(pos, segs) <= self.params.sense_range
+        reach = self.params.sense_range
+        near = obstacles.distance_to_segments(pos, segs) <= reach
         out: list[list[Segment]] = [[] for _ in range(len(pos))]
-        for i, j in zip(*np.nonzero(near), strict=True):
+        for i in np.flatnonzero(near.any(axis=1)).tolist():
             c, s = math.cos(-heads[i]), math.sin(-heads[i])
-            ends = []
-            for x, y in ((segs[j, 0], segs[j, 1]), (segs[j, 2], segs[j, 3])):
-                dx, dy = x - pos[i, 0], y - pos[i, 1]
-                ends.append((c * dx - s * dy, s * dx + c * dy))
-            out[i].append(Segment(ends[0], ends[1]))
+            for x1, y1, x2, y2 in obstacles.clip_to_disc(pos[i], segs[near[i]], reach).tolist():
+                a = (x1 - pos[i, 0], y1 - pos[i, 1])
+                b = (x2 - pos[i, 0], y2 - pos[i, 1])
+                out[i].append(
+                    Segment(
+                        (c * a[0] - s * a[1], s * a[0] + c * a[1]),
+                        (c * b[0] - s * b[1], s * b[0] + c * b[1]),
+                    )
+                )
         return out
 
     def _measure(self, ids: list[int], pos: np.ndarray, moved: np.ndarray) -> RoundInfo:
@@ -282,14 +333,46 @@ class Simulation:
         is_sorted = metrics.is_sorted(self._path, keys)
         if is_sorted and self.sorted_round is None:
             self.sorted_round = self.round
+        by_id = {rid: pos[index[rid]] for rid in ids}
         converged = False
+        tol = self.scenario.stop.tolerance
         if is_sorted:
-            errs = metrics.goal_errors(self._path, {rid: pos[index[rid]] for rid in ids})
-            converged = bool(np.all(errs <= self.scenario.stop.tolerance))
+            errs = self._goal_errors(by_id)
+            converged = bool(np.all(errs <= tol))
+            if self.scenario.sorting.rule == "slots" and len(moved):
+                # a robot still stepping toward its slot has not converged: so a converged
+                # run also ends with its line formed (SPEC §4.5)
+                converged = converged and float(moved.max()) < tol
         self.converged = converged
+        self._measure_line(keys, by_id, is_sorted, moved)
         return RoundInfo(
-            self.round, float(moved.max()) if len(moved) else 0.0, is_sorted, converged, electing
+            self.round,
+            float(moved.max()) if len(moved) else 0.0,
+            is_sorted,
+            converged,
+            electing,
+            self.line_formed,
         )
+
+    def _goal_errors(self, pos: dict[int, np.ndarray]) -> np.ndarray:
+        """Distance of each path robot from its goal point under the run's rule, from the
+        truth: the midpoint of its path neighbours (paper) or its slot (slots)."""
+        if self.scenario.sorting.rule == "slots":
+            return metrics.slot_errors(self._path, pos)
+        return metrics.goal_errors(self._path, pos)
+
+    def _measure_line(self, keys, pos: dict[int, np.ndarray], is_sorted: bool, moved) -> None:
+        """SPEC §4.5: the live robots against the segment between the true min and max."""
+        by_key = sorted(keys, key=keys.__getitem__)
+        m = metrics.line_measures(by_key, pos)
+        s = self.scenario.stop
+        tol = s.line_tolerance if s.line_tolerance is not None else self.scenario.robots.radius
+        settled = bool(len(moved) == 0 or float(moved.max()) < s.tolerance)
+        formed = bool(is_sorted and m["error_max"] <= tol and m["inversions"] == 0 and settled)
+        if formed and self.line_round is None:
+            self.line_round = self.round
+        self.line_formed = formed
+        self.line = {"formed": formed, "round": self.line_round, **m}
 
     # -------------------------------------------------------------------- run
     def run(
@@ -305,7 +388,7 @@ class Simulation:
             info = self.step()
             if on_round is not None:
                 on_round(self, info)
-            if info.converged:
+            if info.line_formed if self.scenario.stop.until == "line" else info.converged:
                 break
             if should_stop is not None and should_stop():
                 interrupted = True
@@ -323,8 +406,9 @@ class Simulation:
             for rid in sorted(self.robots)
         ] + [self.removed[rid] for rid in sorted(self.removed)]
         travel = list(self.travel.values())
-        errs = metrics.goal_errors(self._path, pos)
+        errs = self._goal_errors(pos)
         clearance = self.world.min_clearance
+        clear_ob = self.world.min_clearance_obstacle
         return Result(
             scenario=s.name,
             seed=s.seed,
@@ -364,6 +448,14 @@ class Simulation:
             },
             interrupted=interrupted,
             warnings=list(self.warnings),
+            min_clearance_obstacle=round(clear_ob, 6) if np.isfinite(clear_ob) else None,
+            line={k: (round(v, 6) if isinstance(v, float) else v) for k, v in self.line.items()},
+            rule=s.sorting.rule,
+            until=s.stop.until,
+            contact_steps={
+                "robot_robot": self.world.robot_robot_steps,
+                "robot_obstacle": self.world.robot_obstacle_steps,
+            },
         )
 
 

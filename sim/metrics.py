@@ -100,3 +100,45 @@ def order_along_line(positions: np.ndarray) -> np.ndarray:
     a, b = positions[0], positions[-1]
     axis = (b - a) / max(np.hypot(*(b - a)), 1e-12)
     return np.argsort((positions - a) @ axis, kind="stable")
+
+
+def slot_errors(path: list[int], pos: dict[int, np.ndarray]) -> np.ndarray:
+    """Distance of each interior path robot to its slot: rank / (length - 1) of the way
+    along the segment between the true positions of the path's two ends."""
+    if len(path) < 3:
+        return np.zeros(0)
+    p = np.array([pos[i] for i in path])
+    f = np.arange(1, len(path) - 1) / (len(path) - 1)
+    slots = p[0] + f[:, None] * (p[-1] - p[0])
+    return np.hypot(*(p[1:-1] - slots).T)
+
+
+def line_measures(by_key: list[int], pos: dict[int, np.ndarray]) -> dict[str, float | int]:
+    """Distances from the segment between the true min and max, order along it, spacing
+    of key-adjacent robots (SPEC §4.5); ``by_key``: live robot ids, smallest key first."""
+    if len(by_key) < 2:
+        return {"error_max": 0.0, "error_mean": 0.0, "inversions": 0,
+                "spacing_min": 0.0, "spacing_max": 0.0}  # fmt: skip
+    p = np.array([pos[i] for i in by_key])
+    a, b = p[0], p[-1]
+    ab = b - a
+    length = float(np.hypot(*ab))
+    rel = p - a
+    if length > 1e-12:
+        axis = ab / length
+        t = np.clip(rel @ axis, 0.0, length)
+        proj = rel @ axis
+    else:
+        axis = np.array([1.0, 0.0])
+        t = np.zeros(len(p))
+        proj = np.zeros(len(p))
+    closest = a + t[:, None] * axis
+    err = np.hypot(*(p - closest).T)
+    gaps = np.hypot(*np.diff(p, axis=0).T)
+    return {
+        "error_max": float(err.max()),
+        "error_mean": float(err.mean()),
+        "inversions": int(np.count_nonzero(np.diff(proj) < 0)),
+        "spacing_min": float(gaps.min()),
+        "spacing_max": float(gaps.max()),
+    }

@@ -71,3 +71,51 @@ def clearance_ok(points: np.ndarray, s: Scenario, gap: float) -> np.ndarray:
     segs = segments(s)[4:]
     near = distance_to_segments(points, segs).min(axis=1) >= s.robots.radius + gap
     return near & ~inside_any(points, s)
+
+
+def clip_to_disc(centre: np.ndarray, segs: np.ndarray, reach: float) -> np.ndarray:
+    """The parts of ``segs`` (m, 4) that lie within ``reach`` of ``centre``, as (k, 4).
+
+    A sensor sees the boundary only as far as it reaches: a whole wall edge would hand a
+    robot two world corners, which amount to a global position.
+    """
+    a = segs[:, 0:2] - centre
+    d = segs[:, 2:4] - segs[:, 0:2]
+    dd = np.einsum("ij,ij->i", d, d)
+    ad = np.einsum("ij,ij->i", a, d)
+    aa = np.einsum("ij,ij->i", a, a)
+    disc = ad * ad - dd * (aa - reach * reach)
+    ok = (disc >= 0) & (dd > 0)
+    root = np.sqrt(np.where(ok, disc, 0.0))
+    safe = np.where(dd > 0, dd, 1.0)
+    t0 = np.clip((-ad - root) / safe, 0.0, 1.0)
+    t1 = np.clip((-ad + root) / safe, 0.0, 1.0)
+    ok &= t1 > t0
+    p0 = segs[:, 0:2] + t0[:, None] * d
+    p1 = segs[:, 0:2] + t1[:, None] * d
+    return np.hstack([p0, p1])[ok]
+
+
+def obstacle_clearance(points: np.ndarray, s: Scenario) -> np.ndarray:
+    """Signed distance from each point to the nearest wall or obstacle surface, exact for
+    circles (negative: inside)."""
+    w, h = s.world.size
+    x, y = points[:, 0], points[:, 1]
+    best = np.minimum(np.minimum(x, w - x), np.minimum(y, h - y))
+    polys = []
+    for ob in s.obstacles:
+        if ob.circle is not None:
+            c = np.asarray(ob.circle.center)
+            best = np.minimum(best, np.hypot(x - c[0], y - c[1]) - ob.circle.radius)
+        else:
+            polys.append([tuple(p) for p in ob.polygon])
+    for poly in polys:
+        p = np.array(poly, dtype=float)
+        segs = np.hstack([p, np.roll(p, -1, axis=0)])
+        dist = distance_to_segments(points, segs).min(axis=1)
+        edge = np.roll(p, -1, axis=0) - p
+        rel = points[:, None, :] - p[None, :, :]
+        cross = edge[None, :, 0] * rel[..., 1] - edge[None, :, 1] * rel[..., 0]
+        inside = np.all(cross >= 0, axis=1) | np.all(cross <= 0, axis=1)
+        best = np.minimum(best, np.where(inside, -dist, dist))
+    return best

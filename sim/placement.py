@@ -13,7 +13,9 @@ from sim.errors import ScenarioError
 from sim.obstacles import clearance_ok
 from sim.scenario import Scenario
 
-MAX_TRIES = 2000
+MAX_TRIES = 500  # random layouts tried before placement gives up
+MAX_BATCHES = 200  # candidate batches per layout
+STALL_BATCHES = 20  # batches in a row that place nothing: this layout is full
 
 
 @dataclass(frozen=True)
@@ -51,15 +53,20 @@ def _random_positions(rng: np.random.Generator, s: Scenario) -> np.ndarray | Non
     hi = np.array([w - radius, h - radius])
     pts = np.empty((0, 2))
     min_d = 2 * radius + gap
-    for _ in range(200):
+    stalled = 0
+    for _ in range(MAX_BATCHES):
         cand = rng.uniform(lo, hi, size=(max(16, 2 * (n - len(pts))), 2))
         cand = cand[clearance_ok(cand, s, gap)]
+        before = len(pts)
         for c in cand:
             if len(pts) and np.min(np.sum((pts - c) ** 2, axis=1)) < min_d**2:
                 continue
             pts = np.vstack([pts, c])
             if len(pts) == n:
                 return pts
+        stalled = stalled + 1 if len(pts) == before else 0
+        if stalled >= STALL_BATCHES:
+            return None
     return None
 
 
@@ -99,6 +106,8 @@ def make_layout(s: Scenario, rng: np.random.Generator, source: str = "scenario")
         pos = _random_positions(rng, s)
         if pos is None:
             failures["overlap"] += 1
+            if failures["overlap"] >= 10:  # a world this full will not empty on retry
+                break
             continue
         values = rng.permutation(n).astype(float)
         if len(components(pos, r.comm_range)) > 1:
@@ -121,5 +130,5 @@ def make_layout(s: Scenario, rng: np.random.Generator, source: str = "scenario")
         "fit_line": f"min-max distance never reached {need:.1f} (fit_line)",
     }[worst]
     raise ScenarioError(
-        source, f"random placement failed after {MAX_TRIES} tries: {what}", "robots"
+        source, f"random placement failed after {sum(failures.values())} tries: {what}", "robots"
     )

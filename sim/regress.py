@@ -18,15 +18,25 @@ CASES: list[tuple[str, int, str]] = (
     + [("paper-30", s, a) for s in range(3) for a in ("none", "fgm")]
     + [("obstacle-disc", 0, "fgm"), ("obstacle-concave", 0, "fgm")]
     + [("paper-30", s, a) for s in range(3) for a in ("none+k4", "fgm+k4")]
-)  # "+k4": with sorting.goal_pairs = 4
+    + [("paper-15", s, a) for s in range(5) for a in ("none/slots", "fgm/slots")]
+    + [("paper-30", s, a) for s in range(3) for a in ("none/slots", "fgm/slots")]
+    + [("paper-60", s, "fgm/slots") for s in range(2)]
+    + [("obstacle-disc", 0, "fgm/slots"), ("obstacle-concave", 0, "fgm/slots")]
+)  # "+k4": with sorting.goal_pairs = 4; "/slots": the default rule, else the paper's
 ROUNDS_TOLERANCE = 0.10  # rounds may drift this much (relative) before the test fails
 
 
 def measure(case: tuple[str, int, str]) -> dict:
     name, seed, avoidance = case
-    method, _, pairs = avoidance.partition("+k")
+    mode, _, rule = avoidance.partition("/")
+    method, _, pairs = mode.partition("+k")
     s = sc.load(f"scenarios/{name}.yaml").with_overrides(
-        seed=seed, **{"avoidance.method": method, "sorting.goal_pairs": int(pairs or 1)}
+        seed=seed,
+        **{
+            "avoidance.method": method,
+            "sorting.goal_pairs": int(pairs or 1),
+            "sorting.rule": rule or "paper",
+        },
     )
     r = run(s)
     return {

@@ -51,6 +51,22 @@ class Result:
     goal_error: dict[str, float] = field(default_factory=dict)
     interrupted: bool = False
     warnings: list[str] = field(default_factory=list)
+    # smallest robot-to-obstacle (and wall) surface distance in any physics step
+    min_clearance_obstacle: float | None = None
+    # physics steps in contact, summed over robot pairs (and over robots, for obstacles):
+    # how long contacts last, where ``contacts`` counts how often they begin
+    contact_steps: dict[str, int] = field(default_factory=dict)
+    # SPEC §4.5, measured from the truth: formed, round, error_max, error_mean,
+    # inversions, spacing_min, spacing_max (the last round's values; round: the first
+    # round the line was formed)
+    line: dict[str, Any] = field(default_factory=dict)
+    rule: str = "slots"  # sorting.rule
+    until: str = "goal"  # stop.until: what ended the run, and what the exit code follows
+
+    @property
+    def finished(self) -> bool:
+        """Whether the stop criterion was met: converged, or the line formed."""
+        return bool(self.line.get("formed")) if self.until == "line" else self.converged
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)

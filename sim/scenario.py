@@ -5,7 +5,7 @@ from __future__ import annotations
 import difflib
 import math
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
@@ -14,10 +14,18 @@ from sim.errors import ScenarioError
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # NaN and infinities are never a valid length, speed or value
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
-Vec2 = tuple[float, float]
+MAX_SIDE = 1e5  # beyond this, float32-scale physics and k-d trees lose their meaning
+SUBSTEP_FRACTION = 0.5  # of a disc's radius: the most one physics substep may move it
+
+
+# every length and coordinate is bounded: a world side is at most MAX_SIDE
+Coord = Annotated[float, Field(ge=-1e6, le=1e6)]
+Length = Annotated[float, Field(gt=0, le=1e6)]
+Vec2 = tuple[Coord, Coord]
 
 
 class World(_Strict):
@@ -28,21 +36,38 @@ class World(_Strict):
     def _positive(cls, v: tuple[float, float]) -> tuple[float, float]:
         if v[0] <= 0 or v[1] <= 0:
             raise ValueError("width and height must be > 0")
+        if v[0] > MAX_SIDE or v[1] > MAX_SIDE:
+            raise ValueError(f"width and height must be <= {MAX_SIDE:g}")
         return v
 
 
 class RobotSpec(_Strict):
-    id: int = Field(ge=0)
-    value: float
+    id: int = Field(ge=0, lt=2**62)
+    value: float = Field(ge=-1e300, le=1e300)
     position: Vec2
 
 
+class AddedRobot(RobotSpec):
+    """A robot added by an event: at ``position``, or with ``beside_rank: K`` at the
+    nearest free spot beside the live robot of rank K then (0 the min, -1 the max), so
+    that one file suits every seed."""
+
+    position: Vec2 | None = None
+    beside_rank: int | None = None
+
+    @model_validator(mode="after")
+    def _where(self) -> AddedRobot:
+        if (self.position is None) == (self.beside_rank is None):
+            raise ValueError("give exactly one of position or beside_rank")
+        return self
+
+
 class Robots(_Strict):
-    count: int | None = Field(default=None, ge=2)
-    radius: float = Field(default=0.5, gt=0)
-    speed: float = Field(default=1.0, gt=0)
-    comm_range: float = Field(default=25.0, gt=0)
-    sense_range: float = Field(default=5.0, gt=0)
+    count: int | None = Field(default=None, ge=2, le=1_000_000)
+    radius: float = Field(default=0.5, gt=0, le=1e4)
+    speed: float = Field(default=1.0, gt=0, le=1e4)
+    comm_range: float = Field(default=25.0, gt=0, le=1e6)
+    sense_range: float = Field(default=5.0, gt=0, le=1e6)
     placement: Literal["random"] = "random"
     fit_line: bool = True
     list: tuple[RobotSpec, ...] | None = None
@@ -70,6 +95,9 @@ class Avoidance(_Strict):
 
 
 class Sorting(_Strict):
+    # paper: Zhou et al.'s operations and midpoint goal, unchanged (Table 1 uses it);
+    # slots: the same operations plus long jumps, path robots aiming at their rank's slot
+    rule: Literal["paper", "slots"] = "slots"
     # a path robot aims at the mean of the midpoints of its k-th path neighbours before and
     # after it, k = 1..goal_pairs, as far as both are heard; 1 is the paper's midpoint rule
     goal_pairs: int = Field(default=1, ge=1)
@@ -91,13 +119,16 @@ class Physics(_Strict):
 
 
 class Stop(_Strict):
-    max_rounds: int = Field(default=5000, ge=1)
+    max_rounds: int = Field(default=5000, ge=1, le=10_000_000)
     tolerance: float = Field(default=0.05, gt=0)
+    # goal: stop when converged (SPEC §7); line: when the line is formed (SPEC §4.5)
+    until: Literal["goal", "line"] = "goal"
+    line_tolerance: float | None = Field(default=None, gt=0)  # None: robots.radius
 
 
 class CircleObstacle(_Strict):
     center: Vec2
-    radius: float = Field(gt=0)
+    radius: Length
 
 
 class Obstacle(_Strict):
@@ -119,12 +150,12 @@ class Event(_Strict):
     # by rank among the robots alive at that round, smallest key first: 0 is the current
     # minimum, -1 the current maximum (for sweeps over seeds, where ids do not say which)
     remove_rank: tuple[int, ...] = ()
-    add: tuple[RobotSpec, ...] = ()
+    add: tuple[AddedRobot, ...] = ()
 
 
 class Scenario(_Strict):
     name: str = ""
-    seed: int = 0
+    seed: int = Field(default=0, ge=0, lt=2**63)
     world: World = World()
     robots: Robots
     avoidance: Avoidance = Avoidance()
@@ -213,6 +244,8 @@ def from_dict(data: Any, source: str = "<dict>", name: str | None = None) -> Sce
     except ValidationError as exc:
         key, msg = _first_error(exc)
         raise ScenarioError(source, msg, key) from None
+    _check_physics(scenario, source)
+    _check_obstacles(scenario, source)
     _check_explicit_robots(scenario, source)
     _check_events(scenario, source)
     return scenario
@@ -238,9 +271,79 @@ def load(path: str | Path) -> Scenario:
     return from_dict(data, source=source, name=path.stem)
 
 
+def _check_physics(s: Scenario, source: str) -> None:
+    """One physics substep must not carry a disc through another (tunnelling)."""
+    r = s.robots
+    per_substep = r.speed / s.physics.substeps
+    if per_substep > SUBSTEP_FRACTION * r.radius:
+        need = math.ceil(r.speed / (SUBSTEP_FRACTION * r.radius))
+        raise ScenarioError(
+            source,
+            f"robots.speed / physics.substeps = {per_substep:g} moves a disc more than "
+            f"{SUBSTEP_FRACTION:g} x robots.radius per substep; discs could pass through "
+            f"each other (use physics.substeps >= {need})",
+            "physics.substeps",
+        )
+
+
+def _check_obstacles(s: Scenario, source: str) -> None:
+    """Polygons are simple and convex (pymunk takes a polygon's convex hull), every
+    obstacle overlaps the world, and enough free space is left for the robots."""
+    from shapely.geometry import Point, Polygon, box
+    from shapely.validation import explain_validity
+
+    w, h = s.world.size
+    inside = box(0.0, 0.0, w, h)
+    for i, ob in enumerate(s.obstacles):
+        key = f"obstacles[{i}]"
+        if ob.polygon is not None:
+            poly = Polygon(ob.polygon)
+            if not poly.is_valid:
+                why = explain_validity(poly)
+                raise ScenarioError(source, f"invalid polygon: {why}", f"{key}.polygon")
+            if poly.area <= 0:
+                raise ScenarioError(source, "polygon has no area", f"{key}.polygon")
+            if poly.convex_hull.area > poly.area * (1 + 1e-9) + 1e-12:
+                raise ScenarioError(
+                    source,
+                    "polygon is not convex; build a concave shape from convex pieces",
+                    f"{key}.polygon",
+                )
+            shape = poly
+        else:
+            shape = Point(ob.circle.center).buffer(ob.circle.radius, 64)
+        if not shape.intersects(inside):
+            raise ScenarioError(source, "obstacle lies outside the world", key)
+    if s.obstacles:
+        from shapely.ops import unary_union
+
+        blocked = unary_union(
+            [
+                Polygon(ob.polygon)
+                if ob.polygon is not None
+                else Point(ob.circle.center).buffer(ob.circle.radius, 64)
+                for ob in s.obstacles
+            ]
+        ).intersection(inside)
+        free = inside.area - blocked.area
+        need = 2 * s.n * math.pi * s.robots.radius**2
+        if free < need:
+            raise ScenarioError(
+                source,
+                f"obstacles leave {free:.1f} of free area; {s.n} robots need at least {need:.1f}",
+                "obstacles",
+            )
+
+
 def _check_explicit_robots(s: Scenario, source: str) -> None:
     r = s.robots
     w, h = s.world.size
+    if min(w, h) <= 2 * (r.radius + s.avoidance.margin):
+        raise ScenarioError(
+            source,
+            f"world {w:g}x{h:g} is too narrow for a disc of radius {r.radius:g}",
+            "world.size",
+        )
     if r.list is None:
         area_needed = s.n * math.pi * r.radius**2
         if area_needed > 0.5 * w * h:
@@ -296,6 +399,16 @@ def _check_events(s: Scenario, source: str) -> None:
             key = f"events[{i}].add[{j}]"
             if spec.id in ever:
                 raise ScenarioError(source, f"id {spec.id} is already taken", f"{key}.id")
+            if spec.beside_rank is not None:
+                if not -len(alive) <= spec.beside_rank < len(alive):
+                    raise ScenarioError(
+                        source,
+                        f"rank {spec.beside_rank} is out of range for {len(alive)} robots",
+                        f"{key}.beside_rank",
+                    )
+                alive.add(spec.id)
+                ever.add(spec.id)
+                continue
             x, y = spec.position
             if not (r.radius <= x <= w - r.radius and r.radius <= y <= h - r.radius):
                 raise ScenarioError(

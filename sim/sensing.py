@@ -25,8 +25,14 @@ def read_all(
     noise: float,
     rng: np.random.Generator,
     walls: list[list[Segment]] | None = None,
+    heard: dict[int, set[int]] | None = None,
 ) -> list[Readings]:
-    """Readings for every robot from pairs found within max(comm_range, sense_range)."""
+    """Readings for every robot from pairs found within max(comm_range, sense_range).
+
+    ``heard``: per receiver id, the senders whose message it received this round; a comm
+    neighbour's relative position is read off its message, so only those are known
+    (None: every robot in comm range, as for a lossless bus in unit tests).
+    """
     n = len(ids)
     if len(pairs) == 0:
         return [Readings({}, np.empty((0, 2)), tuple(walls[i]) if walls else ()) for i in range(n)]
@@ -47,11 +53,20 @@ def read_all(
     local_list = local.tolist()
     comm_list = comm.tolist()
     out: list[Readings] = []
+    empty: set[int] = set()
     for i in range(n):
         a, b = bounds[i], bounds[i + 1]
-        nbrs = {
-            id_arr[k]: (local_list[k][0], local_list[k][1]) for k in range(a, b) if comm_list[k]
-        }
+        if heard is None:
+            nbrs = {
+                id_arr[k]: (local_list[k][0], local_list[k][1]) for k in range(a, b) if comm_list[k]
+            }
+        else:
+            got = heard.get(ids[i], empty)
+            nbrs = {
+                id_arr[k]: (local_list[k][0], local_list[k][1])
+                for k in range(a, b)
+                if comm_list[k] and id_arr[k] in got
+            }
         discs = local[a:b][sensed[a:b]]
         out.append(Readings(nbrs, discs, tuple(walls[i]) if walls else ()))
     return out

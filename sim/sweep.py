@@ -28,7 +28,8 @@ COLUMNS = [
     "key", "scenario", "file", "seed", "avoidance", "status", "n", "solid", "converged",
     "rounds", "sorted_round", "robot_robot", "robot_obstacle", "min_clearance", "waits",
     "tree_breaks", "disconnections", "lower_bound_rounds", "tree_cycles", "error",
-    "goal_pairs",
+    "goal_pairs", "rule", "line_formed", "line_round", "line_error_max", "line_inversions",
+    "contact_steps", "feasible",
 ]  # fmt: skip
 
 
@@ -39,12 +40,17 @@ class Job:
     avoidance: str
     solid: bool | None = None  # None: as the scenario says
     goal_pairs: int | None = None  # None: as the scenario says
+    rule: str | None = None  # None: as the scenario says
+    until: str | None = None  # None: as the scenario says
 
     @property
     def key(self) -> str:
         point = "__point" if self.solid is False else ""
         pairs = f"__k{self.goal_pairs}" if self.goal_pairs is not None else ""
-        return f"{Path(self.file).stem}__s{self.seed}__{self.avoidance}{point}{pairs}"
+        rule = f"__{self.rule}" if self.rule is not None else ""
+        until = f"__until-{self.until}" if self.until is not None else ""
+        stem = Path(self.file).stem
+        return f"{stem}__s{self.seed}__{self.avoidance}{point}{pairs}{rule}{until}"
 
     def scenario(self) -> sc.Scenario:
         over: dict[str, object] = {"seed": self.seed, "avoidance.method": self.avoidance}
@@ -52,6 +58,10 @@ class Job:
             over["physics.solid"] = self.solid
         if self.goal_pairs is not None:
             over["sorting.goal_pairs"] = self.goal_pairs
+        if self.rule is not None:
+            over["sorting.rule"] = self.rule
+        if self.until is not None:
+            over["stop.until"] = self.until
         return sc.load(self.file).with_overrides(**over)
 
 
@@ -78,6 +88,7 @@ def row_of(record: dict) -> dict:
             "error": record["error"],
         }  # fmt: skip
     r = record["result"]
+    line = r.get("line") or {}
     return {
         "key": record["key"], "scenario": r["scenario"], "file": record["file"],
         "seed": r["seed"], "avoidance": r["avoidance"], "status": "ok", "n": r["n"],
@@ -87,7 +98,11 @@ def row_of(record: dict) -> dict:
         "waits": r["waits"], "tree_breaks": r["tree_breaks"],
         "disconnections": r["disconnections"], "lower_bound_rounds": r["lower_bound_rounds"],
         "tree_cycles": r.get("tree_cycles", 0), "error": "",
-        "goal_pairs": r.get("goal_pairs", 1),
+        "goal_pairs": r.get("goal_pairs", 1), "rule": r.get("rule", "paper"),
+        "line_formed": line.get("formed"), "line_round": line.get("round"),
+        "line_error_max": line.get("error_max"), "line_inversions": line.get("inversions"),
+        "contact_steps": r.get("contact_steps", {}).get("robot_robot"),
+        "feasible": r.get("feasible"),
     }  # fmt: skip
 
 
@@ -104,6 +119,17 @@ def parse_seeds(text: str) -> range:
     if len(seeds) == 0:
         raise ScenarioError("--seeds", f"{text!r} is empty")
     return seeds
+
+
+def parse_rules(text: str | None) -> list[str | None]:
+    """``paper``, ``slots`` or ``paper,slots``; None keeps what each scenario file says."""
+    if text is None:
+        return [None]
+    rules = [x.strip() for x in text.split(",") if x.strip()]
+    bad = [r for r in rules if r not in ("paper", "slots")]
+    if not rules or bad:
+        raise ScenarioError("--rule", f"expected paper, slots or both, got {text!r}")
+    return list(dict.fromkeys(rules))
 
 
 def parse_goal_pairs(text: str | None) -> list[int | None]:
@@ -167,16 +193,18 @@ def sweep(
     pool: Executor,
     progress: bool = True,
     goal_pairs: Iterable[int | None] = (None,),
+    rules: Iterable[str | None] = (None,),
 ) -> dict[str, int]:
     files = list(files)
     for f in files:
         sc.load(f)  # bad input stops the sweep before anything runs
     jobs = [
-        Job(f, s, *_mode(a), goal_pairs=k)
+        Job(f, s, *_mode(a), goal_pairs=k, rule=rule)
         for f in files
         for s in seeds
         for a in avoidances
         for k in goal_pairs
+        for rule in rules
     ]
     return run_jobs(jobs, out, pool, progress)
 
@@ -220,6 +248,7 @@ def main(
     workers: int | None,
     scheduler: str | None,
     goal_pairs: str | None = None,
+    rule: str | None = None,
 ) -> int:
     methods = [a.strip() for a in avoidance.split(",") if a.strip()]
     for m in methods:
@@ -227,8 +256,9 @@ def main(
             raise ScenarioError("--avoidance", f"unknown method {m!r} (none, fgm, point)")
     seed_range = parse_seeds(seeds)
     pairs = parse_goal_pairs(goal_pairs)
+    rules = parse_rules(rule)
     with executor(workers, scheduler) as pool:
-        counts = sweep(files, seed_range, methods, out, pool, goal_pairs=pairs)
+        counts = sweep(files, seed_range, methods, out, pool, goal_pairs=pairs, rules=rules)
     print(summary.table([row_of(r) for r in Store(out).records()]))
     print(
         f"sweep: {counts['total']} runs, {counts['skipped']} already recorded, "

@@ -20,6 +20,8 @@ MODES = {
     "solid": ("none", True),
     "fgm": ("fgm", True),
 }  # (avoidance, solid)
+# and the FGM runs once more, going on until the line is straight (stop.until: line)
+LINE_MODE = "fgm-line"
 
 
 @dataclass(frozen=True)
@@ -31,22 +33,27 @@ class Row:
     rounds: int
     contacts: int
     lower_bound: int
+    line_round: int | None = None  # first round of a straight sorted line (SPEC 4.5)
 
 
-def jobs(sizes: list[int], seeds: int, goal_pairs: int = 1) -> list[Job]:
-    """``goal_pairs`` 1 is the paper's rule, the files' own, so those runs keep their keys."""
+def jobs(sizes: list[int], seeds: int, goal_pairs: int = 1, rule: str = "paper") -> list[Job]:
+    """Table 1 reproduces the paper: its rule (``sorting.rule: paper``), named in every job,
+    as the files' default is the project's own rule."""
     k = None if goal_pairs == 1 else goal_pairs
     out = []
     for n in sizes:
         f = f"scenarios/paper-{n}.yaml"
         for seed in range(seeds):
-            out += [Job(f, seed, avoidance, solid, k) for avoidance, solid in MODES.values()]
+            out += [
+                Job(f, seed, avoidance, solid, k, rule=rule) for avoidance, solid in MODES.values()
+            ]
+            out.append(Job(f, seed, "fgm", True, k, rule=rule, until="line"))
     return out
 
 
 def mode_of(result: dict) -> str:
     if result["avoidance"] == "fgm":
-        return "fgm"
+        return LINE_MODE if result.get("until") == "line" else "fgm"
     return "solid" if result["solid"] else "point"
 
 
@@ -58,7 +65,8 @@ def rows_of(records: list[dict]) -> list[Row]:
         r = rec["result"]
         rows.append(
             Row(r["n"], mode_of(r), r["seed"], r["converged"], r["rounds"],
-                r["contacts"]["robot_robot"], r["lower_bound_rounds"])
+                r["contacts"]["robot_robot"], r["lower_bound_rounds"],
+                (r.get("line") or {}).get("round"))
         )  # fmt: skip
     return rows
 
@@ -74,7 +82,7 @@ def table(rows: list[Row], seeds: int) -> str:
     head = (
         "| n | paper: no avoidance | paper: avoidance | point robots | solid, none | solid, FGM "
         "| FGM / point | converged (point / solid / FGM) | contacts (point / solid / FGM) "
-        "| lower bound |\n|" + "---|" * 10
+        "| lower bound | straight line (FGM, until: line): formed, median round* |\n|" + "---|" * 11
     )
     lines = [head]
     for n, (p_none, p_fgm) in PAPER.items():
@@ -88,14 +96,19 @@ def table(rows: list[Row], seeds: int) -> str:
             else float("nan")
         )
         lb = _ms([r.lower_bound for r in by["fgm"]])
+        straight = [r for r in rows if r.n == n and r.mode == LINE_MODE]
+        lr = [r.line_round if r.line_round is not None else r.rounds for r in straight]
+        formed = sum(r.line_round is not None for r in straight)
+        line = f"{formed}/{len(straight)}, " + (f"{statistics.median(lr):.0f}" if lr else "-")
         lines.append(
             f"| {n} | {p_none} | {p_fgm} | {_ms(rounds['point'])} | {_ms(rounds['solid'])} "
-            f"| {_ms(rounds['fgm'])} | {ratio:.2f} | {conv} | {cont} | {lb} |"
+            f"| {_ms(rounds['fgm'])} | {ratio:.2f} | {conv} | {cont} | {lb} | {line} |"
         )
     lines.append(
         f"\nRounds are mean ± sd over seeds 0-{seeds - 1}; a run that does not converge counts "
         "its full length (max_rounds), so a mean with failures is a lower bound. Paper ratio "
-        "FGM / no avoidance: 1.05, 1.48, 7.20, 15.10."
+        "FGM / no avoidance: 1.05, 1.48, 7.20, 15.10. *A run whose line never formed counts "
+        "its full length."
     )
     return "\n".join(lines)
 
@@ -106,16 +119,17 @@ def main(
     out: str = "out/table1",
     scheduler: str | None = None,
     goal_pairs: int = 1,
+    rule: str = "paper",
 ) -> int:
     if goal_pairs < 1:
         raise ScenarioError("--goal-pairs", f"must be >= 1, got {goal_pairs}")
-    wanted = jobs(list(PAPER), seeds, goal_pairs)
+    wanted = jobs(list(PAPER), seeds, goal_pairs, rule)
     with executor(workers, scheduler) as pool:
         counts = run_jobs(wanted, out, pool)
     keys = {j.key for j in wanted}
     records = [r for r in Store(out).records() if r["key"] in keys]
-    if goal_pairs != 1:
-        print(f"sorting.goal_pairs = {goal_pairs} (the paper's rule is 1)\n")
+    if goal_pairs != 1 or rule != "paper":
+        print(f"sorting.rule = {rule}, sorting.goal_pairs = {goal_pairs} (the paper's: paper, 1)\n")
     print(table(rows_of(records), seeds))
     if counts["failed"]:
         print(f"\n{counts['failed']} runs failed; see {Path(out) / 'results.csv'}")

@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 import pymunk
 from scipy.spatial import cKDTree
 
 ROBOT, OBSTACLE = 1, 2
+# shape-filter categories: robot discs, the solid body of a point robot, static obstacles
+CAT_DISC, CAT_BODY, CAT_STATIC = 0b001, 0b010, 0b100
 
 
 class World:
@@ -23,8 +25,11 @@ class World:
         round_dt: float,
         substeps: int,
         speed: float,
+        obstacle_clearance: Callable[[np.ndarray], np.ndarray] | None = None,
     ) -> None:
         self.size = size
+        # signed surface distance of robot centres to walls and obstacles (the truth)
+        self._obstacle_clearance = obstacle_clearance
         self.radius = radius
         self.solid = solid
         self.round_dt = round_dt
@@ -39,12 +44,16 @@ class World:
         self.bodies: list[pymunk.Body] = []
         self.controls: list[pymunk.Body] = []
         self._index: dict[int, int] = {}
-        self._shapes: list[pymunk.Circle] = []
+        self._shapes: list[list[pymunk.Circle]] = []
         self._joints: list[pymunk.Constraint] = []
         self.robot_robot = 0
         self.robot_obstacle = 0
         self.in_contact: set[int] = set()
         self.min_clearance = math.inf
+        self.min_clearance_obstacle = math.inf
+        # physics steps spent in contact, summed over robot pairs / robots (duration)
+        self.robot_robot_steps = 0
+        self.robot_obstacle_steps = 0
         self.space.on_collision(ROBOT, ROBOT, begin=self._robot_robot)
         self.space.on_collision(ROBOT, OBSTACLE, begin=self._robot_obstacle)
         self._add_walls()
@@ -57,17 +66,20 @@ class World:
         for a, b in zip(corners, corners[1:] + corners[:1], strict=True):
             seg = pymunk.Segment(body, a, b, 0.0)
             seg.collision_type = OBSTACLE
+            seg.filter = pymunk.ShapeFilter(categories=CAT_STATIC)
             seg.friction = 0.0
             self.space.add(seg)
 
     def add_circle_obstacle(self, center: Sequence[float], radius: float) -> None:
         c = pymunk.Circle(self.space.static_body, radius, tuple(center))
         c.collision_type = OBSTACLE
+        c.filter = pymunk.ShapeFilter(categories=CAT_STATIC)
         self.space.add(c)
 
     def add_polygon_obstacle(self, points: Sequence[Sequence[float]]) -> None:
         p = pymunk.Poly(self.space.static_body, [tuple(q) for q in points])
         p.collision_type = OBSTACLE
+        p.filter = pymunk.ShapeFilter(categories=CAT_STATIC)
         self.space.add(p)
 
     def add_robot(self, rid: int, position: Sequence[float], heading: float) -> None:
@@ -76,26 +88,40 @@ class World:
         body.angle = heading
         shape = pymunk.Circle(body, self.radius)
         shape.collision_type = ROBOT
-        shape.sensor = not self.solid
         shape.friction = 0.0
         shape.elasticity = 0.0
+        shape.robot_id = rid  # type: ignore[attr-defined]
+        shapes = [shape]
+        if not self.solid:
+            # a point robot: discs pass through each other (a sensor disc still reports
+            # every overlap), but a solid body keeps it out of walls and obstacles
+            shape.sensor = True
+            shape.filter = pymunk.ShapeFilter(categories=CAT_DISC, mask=CAT_DISC)
+            hull = pymunk.Circle(body, self.radius)
+            hull.collision_type = ROBOT
+            hull.friction = 0.0
+            hull.elasticity = 0.0
+            hull.filter = pymunk.ShapeFilter(categories=CAT_BODY, mask=CAT_STATIC)
+            hull.robot_id = rid  # type: ignore[attr-defined]
+            shapes.append(hull)
+        else:
+            shape.filter = pymunk.ShapeFilter(categories=CAT_DISC)
         control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
         control.position = body.position
         joint = pymunk.PivotJoint(control, body, (0, 0), (0, 0))
         joint.max_bias = 0.0  # match velocity only: a blocked robot is not dragged through
         joint.max_force = self.max_force
-        shape.robot_id = rid  # type: ignore[attr-defined]
-        self.space.add(body, shape, control, joint)
+        self.space.add(body, *shapes, control, joint)
         self._index[rid] = len(self.ids)
         self.ids.append(rid)
         self.bodies.append(body)
         self.controls.append(control)
-        self._shapes.append(shape)
+        self._shapes.append(shapes)
         self._joints.append(joint)
 
     def remove_robot(self, rid: int) -> None:
         i = self._index.pop(rid)
-        self.space.remove(self.bodies[i], self._shapes[i], self.controls[i], self._joints[i])
+        self.space.remove(self.bodies[i], *self._shapes[i], self.controls[i], self._joints[i])
         for seq in (self.ids, self.bodies, self.controls, self._shapes, self._joints):
             del seq[i]
         self._index = {r: k for k, r in enumerate(self.ids)}
@@ -135,24 +161,43 @@ class World:
         if close is None:
             reach = 2 * self.radius + 4 * self.max_step
             close = cKDTree(self.positions()).query_pairs(reach, output_type="ndarray")
-        for control, (vx, vy) in zip(self.controls, velocities, strict=True):
-            control.velocity = (float(vx), float(vy))
+        for body, control, (vx, vy) in zip(self.bodies, self.controls, velocities, strict=True):
+            v = (float(vx), float(vy))
+            control.velocity = v
+            # pymunk moves bodies before it solves constraints, so a disc at rest would
+            # lose the first substep and cover only (substeps - 1) / substeps of its step;
+            # a free disc starts the round at the commanded velocity, and the joint holds
+            # it there. A disc in contact starts at rest, and its contacts and the joint's
+            # force limit decide how far it gets, so it is never driven into what it
+            # touches.
+            touching: list[pymunk.Arbiter] = []
+            body.each_arbiter(touching.append)
+            if not touching:
+                body.velocity = v
         dt = self.round_dt / self.substeps
         for _ in range(self.substeps):
             self.space.step(dt)
-            self._track_clearance(close)
+            pos = self.positions()
+            self._track_clearance(pos, close)
+            self._track_obstacles(pos)
         for body in self.bodies:  # nothing coasts into the next round
             body.velocity = (0.0, 0.0)
 
-    def _track_clearance(self, close: np.ndarray) -> None:
+    def _track_clearance(self, pos: np.ndarray, close: np.ndarray) -> None:
         if len(close) == 0:
             return
-        idx = np.unique(close)
-        where = np.empty(len(self.bodies), dtype=int)
-        where[idx] = np.arange(len(idx))
-        b = self.bodies
-        pos = np.array([tuple(b[i].position) for i in idx.tolist()])
-        delta = pos[where[close[:, 0]]] - pos[where[close[:, 1]]]
-        gap = float(np.sqrt(np.min(np.einsum("ij,ij->i", delta, delta)))) - 2 * self.radius
+        delta = pos[close[:, 0]] - pos[close[:, 1]]
+        gaps = np.sqrt(np.einsum("ij,ij->i", delta, delta)) - 2 * self.radius
+        self.robot_robot_steps += int(np.count_nonzero(gaps < 0))
+        gap = float(gaps.min())
         if gap < self.min_clearance:
             self.min_clearance = gap
+
+    def _track_obstacles(self, pos: np.ndarray) -> None:
+        if self._obstacle_clearance is None or len(pos) == 0:
+            return
+        gaps = self._obstacle_clearance(pos) - self.radius
+        self.robot_obstacle_steps += int(np.count_nonzero(gaps < 0))
+        gap = float(gaps.min())
+        if gap < self.min_clearance_obstacle:
+            self.min_clearance_obstacle = gap

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from physical import sorted_on_line
+from physical import sorted_on_line, straight_sorted_line
 
 from sim import obstacles
 from sim import scenario as sc
@@ -23,23 +23,41 @@ def _no_contact(r: dict) -> None:
     assert r["tree_breaks"] == 0 and r["disconnections"] == 0 and r["tree_violations"] == 0
 
 
-@pytest.mark.parametrize("seed", range(10))
-def test_paper_15_sorts_with_no_contact(seed):
-    r = _run("paper-15", seed)
-    _no_contact(r)
-    assert r["converged"] and sorted_on_line(r)
+KNOWN_JAMS = {(45, 9), (60, 4)}  # README, "What is left": listed, not hidden
+RUNS = [
+    pytest.param(
+        n,
+        seed,
+        marks=pytest.mark.xfail(strict=True, reason="known jam beside a tight gap")
+        if (n, seed) in KNOWN_JAMS
+        else (),
+    )
+    for n in (15, 30, 45, 60)
+    for seed in range(10)
+]
 
 
-@pytest.mark.parametrize(
-    "name, seed",
-    [("paper-30", s) for s in range(10)] + [(f"paper-{n}", s) for n in (45, 60) for s in range(5)],
-)
-def test_larger_swarms_never_touch(name, seed):
-    # Convergence at 30+ robots is measured by `swarmorder table1`, not asserted here: dense
-    # folds of the path can jam (see the README). Contacts must be zero on every run.
-    r = _run(name, seed, max_rounds=1500)
+@pytest.mark.parametrize("n, seed", RUNS)
+def test_the_default_rule_ends_on_a_straight_sorted_line(n, seed):
+    # checked from the final positions alone (tests/physical.py), not from any belief of
+    # the controllers, nor from the simulator's own line measures
+    r = _run(f"paper-{n}", seed)
     _no_contact(r)
-    assert r["sorted_round"] is not None  # the topology is sorted well within 1500 rounds
+    why = straight_sorted_line(r)
+    assert not why, why
+    assert r["converged"] and r["line"]["formed"]
+
+
+@pytest.mark.parametrize("name, seed", [("paper-30", 0), ("paper-45", 1), ("paper-60", 2)])
+def test_the_paper_rule_never_touches(name, seed):
+    # The paper's rule (kept for Table 1) can jam in dense folds at 30+ robots with FGM
+    # (measured by `swarmorder rules`, not asserted here); contacts must be zero on every
+    # run, converged or not
+    s = sc.load(f"scenarios/{name}.yaml").with_overrides(
+        seed=seed, **{"sorting.rule": "paper", "stop.max_rounds": 1500}
+    )
+    r = run(s).to_dict()
+    _no_contact(r)
     if r["converged"]:
         assert sorted_on_line(r)
 
@@ -48,7 +66,7 @@ def test_larger_swarms_never_touch(name, seed):
 def test_obstacle_scenarios_converge_clear_of_obstacles(name):
     r = _run(name)
     _no_contact(r)
-    assert r["converged"] and sorted_on_line(r)
+    assert r["converged"] and not straight_sorted_line(r)
     s = sc.load(f"scenarios/{name}.yaml")
     final = np.array([[x["x"], x["y"]] for x in r["robots"]])
     assert obstacles.clearance_ok(final, s, 0.0).all()

@@ -66,10 +66,67 @@ def test_line_that_cannot_fit_loads_with_a_warning_and_feasible_false():
     assert sim.run(max_rounds=5).feasible is False
 
 
-keys = st.sampled_from(["robots", "world", "bus", "count", "radius", "size", "drop", "seed", "x"])
-leaves = st.one_of(
-    st.none(), st.booleans(), st.integers(-5, 50), st.floats(-2, 200), st.text(max_size=3)
+def test_hand_found_bad_input_names_the_key():
+    nan, inf = float("nan"), float("inf")
+    square = [[10, 10], [20, 10], [20, 20], [10, 20]]
+    for doc, key, words in [
+        ({"robots": {"count": 5}, "world": {"size": [nan, 100]}}, "world.size", "finite"),
+        ({"robots": {"count": 5}, "world": {"size": [1e308, 100]}}, "world.size", "<="),
+        ({"robots": {"count": 5}, "seed": -1}, "seed", "greater than or equal to 0"),
+        ({"robots": {"count": 5, "speed": inf}}, "robots.speed", "finite"),
+        ({"robots": {"list": [{"id": 0, "value": nan, "position": [5, 5]}] * 2}},
+         "robots.list[0].value", "finite"),
+        ({"robots": {"count": 5, "speed": 3.0}, "physics": {"substeps": 1}},
+         "physics.substeps", "robots.speed"),
+        ({"robots": {"count": 5}, "obstacles": [{"circle": {"center": [50, 50], "radius": 500}}]},
+         "obstacles", "free area"),
+        ({"robots": {"count": 5},
+          "obstacles": [{"polygon": [[10, 10], [20, 20], [20, 10], [10, 20]]}]},
+         "obstacles[0].polygon", "invalid polygon"),
+        ({"robots": {"count": 5},
+          "obstacles": [{"polygon": [[10, 10], [30, 10], [20, 12], [20, 30]]}]},
+         "obstacles[0].polygon", "convex"),
+        ({"robots": {"count": 5}, "obstacles": [{"polygon": [[1, 1], [2, 2], [3, 3]]}]},
+         "obstacles[0].polygon", ""),
+        ({"robots": {"count": 5}, "obstacles": [{"polygon": [[p[0] + 500, p[1]] for p in square]}]},
+         "obstacles[0]", "outside the world"),
+    ]:  # fmt: skip
+        with pytest.raises(ScenarioError) as e:
+            sc.from_dict(doc, source="t.yaml")
+        assert e.value.key.startswith(key) and words in str(e.value), str(e.value)
+        assert str(e.value).startswith("t.yaml: ") and "\n" not in str(e.value)
+
+
+def test_placement_gives_up_in_bounded_time_and_names_the_constraint():
+    # the obstacle leaves just enough area by the load-time check, but not enough room
+    # for discs that must keep the margin and a connected graph: placement must stop
+    doc = {
+        "robots": {"count": 60, "fit_line": False, "comm_range": 1.5},
+        "world": {"size": [30, 30]},
+        "obstacles": [{"circle": {"center": [15, 15], "radius": 14}}],
+    }
+    e = _sim_error(doc)
+    assert e.key == "robots" and "tries" in str(e)
+
+
+def test_cli_bad_seed_is_exit_2(tmp_path):
+    from sim.cli import main
+
+    f = tmp_path / "s.yaml"
+    f.write_text("robots: {count: 5}\n")
+    assert main(["run", str(f), "--seed", "-3"]) == 2
+
+
+keys = st.sampled_from(
+    ["robots", "world", "bus", "count", "radius", "size", "drop", "seed", "speed", "x"]
 )
+numbers = st.one_of(
+    st.integers(-5, 50),
+    st.floats(-2, 200),
+    st.sampled_from([float("nan"), float("inf"), -float("inf"), 1e308, -1e308, 1e-308, 0.0]),
+    st.integers(-(2**70), 2**70),
+)
+leaves = st.one_of(st.none(), st.booleans(), numbers, st.text(max_size=3))
 docs = st.recursive(
     leaves,
     lambda kids: st.dictionaries(keys, kids, max_size=4) | st.lists(kids, max_size=3),
@@ -84,6 +141,46 @@ def test_random_documents_load_or_raise_our_error(doc):
         sc.from_dict(doc, source="fuzz.yaml")
     except ScenarioError as e:
         assert str(e).startswith("fuzz.yaml: ")
+
+
+coords = st.one_of(
+    st.floats(-20, 120), st.sampled_from([float("nan"), float("inf"), 1e308, -1e-308])
+)
+points = st.lists(st.tuples(coords, coords), min_size=0, max_size=6)
+shapes = st.one_of(
+    st.builds(lambda p: {"polygon": [list(q) for q in p]}, points),
+    st.builds(
+        lambda c, r: {"circle": {"center": list(c), "radius": r}},
+        st.tuples(coords, coords),
+        st.one_of(st.floats(-5, 300), st.sampled_from([float("nan"), 1e308, 1e-300])),
+    ),
+)
+robot_sections = st.fixed_dictionaries(
+    {"count": st.integers(2, 12)},
+    optional={
+        "radius": st.one_of(st.floats(1e-300, 3), st.sampled_from([1e-300, 1e308])),
+        "speed": st.one_of(st.floats(-1, 5), st.sampled_from([float("nan"), 1e308])),
+        "comm_range": st.floats(0, 200),
+        "fit_line": st.booleans(),
+    },
+)
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    robots=robot_sections,
+    obstacles=st.lists(shapes, max_size=3),
+    size=st.tuples(st.floats(1, 300), st.floats(1, 300)),
+    seed=st.one_of(st.integers(-3, 10), st.integers(2**62, 2**64)),
+)
+def test_random_geometry_loads_places_or_raises_our_error(robots, obstacles, size, seed):
+    doc = {"robots": robots, "obstacles": obstacles, "world": {"size": list(size)}, "seed": seed}
+    try:
+        sim = Simulation(sc.from_dict(doc, source="g.yaml"), source="g.yaml")
+    except ScenarioError as e:
+        assert str(e).startswith("g.yaml: ") and e.key
+        return
+    sim.step()  # a scenario that loads also runs
 
 
 @settings(max_examples=100, deadline=None)

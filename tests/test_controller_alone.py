@@ -30,3 +30,37 @@ def test_three_robots_elect_and_the_middle_one_heads_for_the_midpoint():
     assert gy < 0 and math.isclose(math.hypot(gx, gy), 1.0)
     assert sw.decisions[2].goal_step == (0.0, 0.0)  # the min holds still
     assert sw.decisions[1].goal_step == (0.0, 0.0)  # and so does the max
+
+
+class _TurnedSwarm(HandSwarm):
+    """The same swarm, each robot's sensors turned by its own heading."""
+
+    def __init__(self, robots, headings):
+        super().__init__(robots)
+        self.headings = headings
+
+    def readings(self, sn):
+        rd = super().readings(sn)
+        c, s = math.cos(-self.headings[sn]), math.sin(-self.headings[sn])
+        return type(rd)({o: (c * x - s * y, s * x + c * y) for o, (x, y) in rd.neighbours.items()})
+
+
+def test_decisions_depend_on_the_robot_s_own_frame_only():
+    # the same swarm twice, once with every robot turned: each goal step turns with its
+    # robot, and every parent choice is the same; a controller that used anything but its
+    # own readings and inbox (a global axis, a true position) would break this
+    robots = {i: (float((7 * i) % 11), (3.0 * i, 2.0 * ((i * 5) % 7))) for i in range(8)}
+    heads = {i: 0.37 * i - 1.0 for i in robots}
+    a, b = HandSwarm(robots), _TurnedSwarm(robots, heads)
+    moved = 0
+    for _ in range(60):
+        a.step()
+        b.step()
+        assert a.parents() == b.parents()
+        for sn in robots:
+            (ax, ay), (bx, by) = a.decisions[sn].goal_step, b.decisions[sn].goal_step
+            c, s = math.cos(-heads[sn]), math.sin(-heads[sn])
+            assert math.isclose(c * ax - s * ay, bx, abs_tol=1e-9)
+            assert math.isclose(s * ax + c * ay, by, abs_tol=1e-9)
+            moved += math.hypot(ax, ay) > 1e-6
+    assert moved > 0  # the robots did want to move

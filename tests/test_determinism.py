@@ -22,11 +22,24 @@ def test_same_seed_same_result(pairs):
     assert _strip(run(s).to_dict()) == _strip(run(s).to_dict())
 
 
-def test_other_seed_other_result():
-    s = sc.load("scenarios/paper-15.yaml")
-    a = run(s.with_overrides(seed=1)).to_dict()
-    b = run(s.with_overrides(seed=2)).to_dict()
-    assert a["robots"] != b["robots"]
+def test_same_result_file_from_separate_processes(tmp_path):
+    # two interpreters with different hash seeds (set and dict order of ints is stable,
+    # of strings is not): the result files match byte for byte but for the wall time
+    import json
+    import os
+    import subprocess
+    import sys
+
+    outs = []
+    for hash_seed in ("1", "2"):
+        out = tmp_path / f"r{hash_seed}.json"
+        env = {**os.environ, "PYTHONHASHSEED": hash_seed}
+        cmd = [sys.executable, "-m", "sim.cli", "run", "scenarios/paper-15.yaml"]
+        cmd += ["--seed", "5", "--max-rounds", "200", "--out", str(out)]
+        subprocess.run(cmd, env=env, check=False, capture_output=True)
+        outs.append(_strip(json.loads(out.read_text())))
+    assert outs[0] == outs[1]
+    assert outs[0]["rounds"] > 0 and outs[0]["messages"]["sent"] > 0
 
 
 def test_lower_bound_by_hand():

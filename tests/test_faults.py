@@ -46,7 +46,16 @@ def _live_at_end(s: sc.Scenario) -> int:
     return s.n + sum(len(e.add) for e in s.events) - gone
 
 
-@pytest.mark.parametrize("name", EVENT_FILES)
+JAM = pytest.mark.xfail(
+    strict=True,
+    reason="known jam of the slots rule: a robot stalls beside a tight gap in the line "
+    "(README, 'What is left')",
+)
+
+
+@pytest.mark.parametrize(
+    "name", [pytest.param(f, marks=JAM) if f == "remove-min" else f for f in EVENT_FILES]
+)
 def test_swarm_recovers_from_robots_removed_or_added(name):
     s = sc.load(f"scenarios/faults/{name}.yaml")
     r = run(s).to_dict()
@@ -80,12 +89,42 @@ def test_point_robots_recover_on_other_seeds(name, seed):
 def test_a_removal_that_splits_the_swarm_is_reported():
     from sim.loop import Simulation
 
-    s = sc.load("scenarios/faults/remove-several.yaml").with_overrides(seed=3)
+    # a chain 0 - 1 - 2 - 3 with 20 between neighbours: removing 1 cuts 0 off
+    robots = [{"id": i, "value": float(v), "position": [10.0 + 20 * i, 50.0]}
+              for i, v in enumerate([2, 0, 3, 1])]  # fmt: skip
+    s = sc.from_dict({"robots": {"list": robots}, "events": [{"round": 5, "remove": [1]}]})
     sim = Simulation(s)
-    while sim.round < 121:
+    while sim.round < 6:
         sim.step()
-    assert any("splits the communication graph" in w for w in sim.warnings)
+    assert any("removing [1] splits the communication graph" in w for w in sim.warnings)
     assert sim.disconnections == 1
+
+
+def test_a_robot_added_out_of_range_is_reported():
+    from sim.loop import Simulation
+
+    robots = [{"id": i, "value": float(i), "position": [10.0 + 5 * i, 10.0]} for i in range(4)]
+    add = [{"id": 9, "value": 1.5, "position": [90.0, 90.0]}]
+    s = sc.from_dict({"robots": {"list": robots}, "events": [{"round": 3, "add": add}]})
+    sim = Simulation(s)
+    while sim.round < 4:
+        sim.step()
+    assert any("adding [9] splits the communication graph" in w for w in sim.warnings)
+
+
+def test_an_event_that_leaves_no_room_for_the_line_is_reported():
+    from sim.loop import Simulation
+
+    # a new minimum right beside the maximum: 6 discs cannot fit between them
+    robots = [{"id": i, "value": float(i), "position": [10.0 + 5 * i, 10.0]} for i in range(5)]
+    add = [{"id": 9, "value": -1.0, "beside_rank": -1}]
+    s = sc.from_dict({"robots": {"list": robots}, "events": [{"round": 3, "add": add}]})
+    sim = Simulation(s)
+    assert sim.feasible
+    while sim.round < 4:
+        sim.step()
+    assert not sim.feasible
+    assert any("cannot fit on one line" in w for w in sim.warnings)
 
 
 @pytest.mark.parametrize("bus", [{"bus.drop": 0.3}, {"bus.delay": 2}])

@@ -6,7 +6,7 @@ import numpy as np
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from controllers.fgm import FollowTheGap, gap_centre, max_safe_length, sensed_obstacles
+from controllers.fgm import FollowTheGap, gap_centre
 from controllers.readings import Readings, RobotParams, Segment
 
 P = RobotParams()
@@ -44,29 +44,44 @@ def test_step_never_enters_an_inflated_disc(ds, step):
     assert math.hypot(*out) <= math.hypot(*step) + 1e-9
 
 
+def _closest_approach(p0, v0, p1, v1) -> float:
+    """Smallest distance between two points moving at constant velocity over t in [0, 1]."""
+    dp, dv = np.asarray(p1) - np.asarray(p0), np.asarray(v1) - np.asarray(v0)
+    vv = float(dv @ dv)
+    t = 0.0 if vv == 0 else min(1.0, max(0.0, -float(dp @ dv) / vv))
+    return float(np.linalg.norm(dp + t * dv))
+
+
 @settings(max_examples=300, deadline=None)
-@given(ds=discs, step=steps)
-def test_two_robots_that_both_obey_never_touch(ds, step):
-    # the reciprocal rule: each claims at most half of the free gap toward the other
+@given(ds=discs, step=steps, other_step=steps)
+def test_two_robots_that_both_obey_never_touch(ds, step, other_step):
+    # the reciprocal rule: each claims at most half of the free gap toward the other, so
+    # two robots moving at the same time never come within R, at any moment of the round
     ds = [d for d in ds if R <= math.hypot(*d) <= P.sense_range]
     assume(ds)
-    out = np.array(FGM(step, _readings(ds), P).step)
+    mine = np.array(FGM(step, _readings(ds), P).step)
     for d in ds:
         other = np.array(d)
-        rel = FGM(tuple(-other / np.linalg.norm(other)), _readings([tuple(-other)]), P).step
-        assert np.linalg.norm(other + np.array(rel) - out) >= R - 1e-7
+        theirs = np.array(FGM(other_step, _readings([tuple(-other)]), P).step)
+        assert _closest_approach((0, 0), mine, other, theirs) >= R - 1e-7
 
 
 @settings(max_examples=200, deadline=None)
 @given(ds=discs, step=steps)
-def test_a_free_straight_step_is_returned_unchanged(ds, step):
-    rd = _readings(ds)
-    obs = sensed_obstacles(rd, P, FGM.margin)
+def test_a_step_with_room_to_spare_is_returned_unchanged(ds, step):
+    # every disc farther than R + 2 |step| from the robot: no reason to deviate at all
     length = math.hypot(*step)
     assume(length > 1e-6)
-    heading = math.atan2(step[1], step[0])
-    assume(max_safe_length(heading, length, obs) >= length)
-    assert FGM(step, rd, P).step == step
+    ds = [d for d in ds if math.hypot(*d) > R + 2 * length + 1e-6]
+    assert FGM(step, _readings(ds), P).step == step
+
+
+def test_a_step_that_would_hit_is_changed():
+    # a disc straight ahead at 1.5: a full step of 1 along +x would end 0.5 from its
+    # centre, inside the inflated radius 1.1: the filter must not return it unchanged
+    out = FGM((1.0, 0.0), _readings([(1.5, 0.0)]), P).step
+    assert out != (1.0, 0.0)
+    assert not _enters(out, [(1.5, 0.0)])
 
 
 @settings(max_examples=200, deadline=None)

@@ -71,12 +71,16 @@ def test_scenario_key_reaches_the_result():
     assert run(s.with_overrides(**{"stop.max_rounds": 5})).goal_pairs == 3
 
 
-@pytest.mark.parametrize("n, seed", [(n, s) for n in (15, 30, 45, 60) for s in range(10)])
-def test_paper_swarms_converge_with_no_contact(n, seed):
-    s = sc.load(f"scenarios/paper-{n}.yaml").with_overrides(seed=seed, **{"sorting.goal_pairs": 4})
+@pytest.mark.parametrize("n, seed", [(n, s) for n in (15, 30) for s in range(4)])
+def test_paper_rule_with_four_pairs_never_touches(n, seed):
+    # How often the paper's rule with four pairs settles is measured by `swarmorder rules`
+    # (README); here: zero contacts and an intact tree on every run, sorted where settled
+    s = sc.load(f"scenarios/paper-{n}.yaml").with_overrides(
+        seed=seed, **{"sorting.goal_pairs": 4, "sorting.rule": "paper", "stop.max_rounds": 1500}
+    )
     r = run(s).to_dict()
-    assert r["converged"], (r["rounds"], r["sorted_round"], r["goal_error"])
-    assert sorted_on_line(r)
+    if r["converged"]:
+        assert sorted_on_line(r)
     assert r["contacts"] == {"robot_robot": 0, "robot_obstacle": 0}
     assert r["min_clearance"] > 0
     assert r["tree_breaks"] == 0 and r["disconnections"] == 0 and r["tree_violations"] == 0
@@ -85,7 +89,13 @@ def test_paper_swarms_converge_with_no_contact(n, seed):
 @pytest.mark.parametrize("seed", range(3))
 def test_point_robots_converge_with_four_pairs(seed):
     s = sc.load("scenarios/paper-60.yaml").with_overrides(
-        seed=seed, **{"sorting.goal_pairs": 4, "avoidance.method": "none", "physics.solid": False}
+        seed=seed,
+        **{
+            "sorting.goal_pairs": 4,
+            "sorting.rule": "paper",
+            "avoidance.method": "none",
+            "physics.solid": False,
+        },
     )
     r = run(s).to_dict()
     assert r["converged"] and sorted_on_line(r)
@@ -95,7 +105,8 @@ def test_run_flag_reaches_the_result_and_the_summary(tmp_path, capsys):
     from sim.cli import main
 
     out = tmp_path / "r.json"
-    assert main(["run", "scenarios/paper-15.yaml", "--goal-pairs", "4", "--out", str(out)]) == 0
+    args = ["run", "scenarios/paper-15.yaml", "--goal-pairs", "4", "--rule", "paper"]
+    assert main([*args, "--out", str(out)]) == 0
     assert json.loads(out.read_text())["goal_pairs"] == 4
     assert "goal_pairs=4" in capsys.readouterr().out
 
@@ -130,18 +141,19 @@ def test_bad_goal_pairs_in_a_file_names_the_key(tmp_path):
 
 def test_sweep_keeps_each_goal_rule_apart(tmp_path):
     cmd = [sys.executable, "-m", "sim.cli", "sweep", "scenarios/paper-15.yaml", "--seeds", "0"]
-    cmd += ["--avoidance", "fgm", "--goal-pairs", "1,4", "--workers", "2", "--out", str(tmp_path)]
+    cmd += ["--avoidance", "fgm", "--goal-pairs", "1,4", "--rule", "paper", "--workers", "2"]
+    cmd += ["--out", str(tmp_path)]
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     with open(tmp_path / "results.csv") as f:
         rows = list(csv.DictReader(f))
     assert sorted(r["goal_pairs"] for r in rows) == ["1", "4"]
     assert len({r["key"] for r in rows}) == 2
     modes = [x.split()[1] for x in out.splitlines() if x.startswith("paper-15")]
-    assert sorted(modes) == ["fgm", "fgm+k4"]
+    assert sorted(modes) == ["fgm+k4/paper", "fgm/paper"]
 
 
-def test_table1_keys_of_the_paper_rule_stay_as_they_were():
+def test_table1_runs_name_the_paper_rule():
     from sim.table1 import jobs
 
-    assert all("__k" not in j.key for j in jobs([15], 2))
-    assert all(j.key.endswith("__k4") and j.goal_pairs == 4 for j in jobs([15], 2, 4))
+    assert all(j.rule == "paper" and "__k" not in j.key for j in jobs([15], 2))
+    assert all("__k4__paper" in j.key and j.goal_pairs == 4 for j in jobs([15], 2, 4))

@@ -75,12 +75,12 @@ def test_table1_through_the_sweep(tmp_path):
     from sim.table1 import jobs, rows_of, table
 
     wanted = jobs([15], 2)
-    assert len(wanted) == 6 and len({j.key for j in wanted}) == 6
+    assert len(wanted) == 8 and len({j.key for j in wanted}) == 8
     with executor(2, None) as pool:
         counts = run_jobs_quiet(wanted, tmp_path, pool)
-    assert counts["ok"] == 6
+    assert counts["ok"] == 8
     rows = rows_of(Store(tmp_path).records())
-    assert {r.mode for r in rows} == {"point", "solid", "fgm"}
+    assert {r.mode for r in rows} == {"point", "solid", "fgm", "fgm-line"}
     text = table(rows, 2)
     line = next(x for x in text.splitlines() if x.startswith("| 15 |"))
     assert "2/2 / 2/2 / 2/2" in line  # paper-15 converges in every mode

@@ -1,6 +1,7 @@
-# paper-30 gaining a robot smaller than the elected minimum: it calls a new election
-# (epoch 1), wins it and becomes the root. Seed 6: with follow-the-gap, seeds 0, 1, 4
-# and 5 jam after sorting (docs/RESULTS.md); point robots converge on every seed.
+# paper-30 gaining a robot smaller than the elected minimum at round 40, while the swarm
+# sorts, set down beside the current minimum: it calls a new election (epoch 1), wins it
+# and becomes the root. (Set down anywhere, it may land where the new min-max line has no
+# room; a run says so in its warnings, with feasible: false.)
 name: faults-add-min
 seed: 6
 world:
@@ -14,4 +15,4 @@ robots:
 avoidance:
   method: fgm
 events:
-  - {round: 120, add: [{id: 30, value: -1.0, position: [50, 50]}]}
+  - {round: 40, add: [{id: 30, value: -1.0, beside_rank: 0}]}

@@ -1,5 +1,5 @@
-# paper-30 gaining a robot mid-run: it hears only robots that already go, attaches to the
-# nearest one and is sorted in.
+# paper-30 gaining a robot at round 40, while the swarm sorts: it hears only robots
+# that already go, attaches to the nearest one and is sorted in.
 name: faults-add-one
 seed: 1
 world:
@@ -13,4 +13,4 @@ robots:
 avoidance:
   method: fgm
 events:
-  - {round: 120, add: [{id: 30, value: 14.5, position: [50, 50]}]}
+  - {round: 40, add: [{id: 30, value: 14.5, position: [50, 50]}]}
