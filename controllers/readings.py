@@ -63,6 +63,7 @@ class RobotParams:
     lane_patience: int = 8  # rounds without progress toward its slot before it does
     lane_progress: float = 0.3  # what counts as progress
     lane_rounds: int = 60  # longest stay in the lane
+    seek: float = 6.0  # a branch robot out of sight of its place looks this far past its parent
     deadband: float = 0.02  # nearer its slot estimate than this, a robot holds still
 
     @property

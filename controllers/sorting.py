@@ -896,6 +896,24 @@ class SortingController:
         bracketed = pm.succ_key is not None and pm.key < self.key < pm.succ_key
         if succ is not None and bracketed:
             return beside_gap(pp, succ, self.p.beside)
+        th = self.theta
+        if pm.on_path and th is not None:
+            # Out of sight of the robots I must get near, I still know from my parent where
+            # the path runs: its successor is a spacing toward the max, and robots below
+            # (above) my key lie toward the min (max). Without this, a robot that hears no
+            # path robot to jump to, and is out of the reach of the one that would insert
+            # it, waits beside its parent for ever.
+            if bracketed and pm.to_max is not None and pm.length > pm.dist + 1:
+                tx, ty = turn(pm.to_max, -th)
+                f = 1.0 / (pm.length - 1 - pm.dist)
+                return beside_gap(pp, (pp[0] + tx * f, pp[1] + ty * f), self.p.beside)
+            end = pm.to_min if self.key < pm.key else pm.to_max
+            if not bracketed and end is not None and math.hypot(*end) > 1e-9:
+                # a few units past my parent along the path, toward that end: near the
+                # robots I must hear to jump on, and well within my parent's reach
+                ex, ey = turn(end, -th)
+                f = min(1.0, self.p.seek / math.hypot(ex, ey))
+                return (pp[0] + ex * f, pp[1] + ey * f)
         return self._beside_parent(pp, nb)
 
     def _beside_parent(self, pp: Vec, nb: dict[int, Vec]) -> Vec:

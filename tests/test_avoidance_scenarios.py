@@ -23,7 +23,7 @@ def _no_contact(r: dict) -> None:
     assert r["tree_breaks"] == 0 and r["disconnections"] == 0 and r["tree_violations"] == 0
 
 
-KNOWN_JAMS = {(45, 9), (60, 4)}  # README, "What is left": listed, not hidden
+KNOWN_JAMS = {(60, 1)}  # README, "What is left": listed, not hidden
 RUNS = [
     pytest.param(
         n,

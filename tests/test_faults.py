@@ -46,16 +46,7 @@ def _live_at_end(s: sc.Scenario) -> int:
     return s.n + sum(len(e.add) for e in s.events) - gone
 
 
-JAM = pytest.mark.xfail(
-    strict=True,
-    reason="known jam of the slots rule: a robot stalls beside a tight gap in the line "
-    "(README, 'What is left')",
-)
-
-
-@pytest.mark.parametrize(
-    "name", [pytest.param(f, marks=JAM) if f == "remove-min" else f for f in EVENT_FILES]
-)
+@pytest.mark.parametrize("name", EVENT_FILES)
 def test_swarm_recovers_from_robots_removed_or_added(name):
     s = sc.load(f"scenarios/faults/{name}.yaml")
     r = run(s).to_dict()
