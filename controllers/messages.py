@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from controllers.readings import Vec
+
 Key = tuple[float, int]  # (value, serial number): the total order robots sort by
 
 NONE = -1  # "no robot" in serial-number fields
@@ -15,8 +17,6 @@ INSERT, DELETE, NAV_MIN, NAV_MAX = 1, 2, 3, 4
 JUMP = 5
 SIBLING_OPS = (INSERT, NAV_MAX)  # new parent is a child of my parent
 ANCESTOR_OPS = (DELETE, NAV_MIN)  # new parent is my grandparent
-
-Vec = tuple[float, float]
 
 
 @dataclass(frozen=True, slots=True)

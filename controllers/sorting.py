@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from controllers.connectivity import Kept
 from controllers.messages import (
     ANCESTOR_OPS,
     DELETE,
@@ -33,7 +34,7 @@ class Decision:
     goal_step: Vec  # where the sorting rule wants to go this round, own frame, <= speed
     # tree neighbours (own frame, slack for a position last heard some rounds ago) that the
     # step must stay in range of
-    keep: tuple[tuple[float, float, float], ...]
+    keep: tuple[Kept, ...]
 
 
 @dataclass(slots=True)
@@ -116,10 +117,6 @@ class SortingController:
         self._sight_wait = 0
 
     # ------------------------------------------------------------------ round
-    @property
-    def in_lane(self) -> bool:
-        return self._lane_rounds > 0
-
     @property
     def anchored(self) -> bool:
         """The min and the max hold still once the tree is built (SPEC §4.3): a stretched
@@ -242,7 +239,7 @@ class SortingController:
             and not m.stale
             and m.root == self.root
             and m.seq > self.seq + self.p.seq_margin
-            and self.sn not in self._ancestors(m)  # a robot that just joined me is below me
+            and self.sn not in self._ancestors(m.parent)  # one that just joined me is below
         ]
         near = [
             (math.hypot(*rd.neighbours[m.sn]), m.sn, m) for m in live if self._in_reach(m.sn, rd)
@@ -509,10 +506,10 @@ class SortingController:
             return ZERO
         return est
 
-    def _ancestors(self, m: Message) -> set[int]:
-        """``m``'s ancestors as far as the messages I heard lately tell."""
+    def _ancestors(self, x: int) -> set[int]:
+        """The robots above ``x`` (a robot's parent) as far as the messages I heard lately
+        tell, ``x`` included."""
         out: set[int] = set()
-        x = m.parent
         while x != NONE and x not in out:
             out.add(x)
             if x == self.sn:
@@ -555,7 +552,7 @@ class SortingController:
                 or m.requesting
                 or (m.succ_key is not None and m.succ_key < m.key)  # about to be repaired
                 or not self._in_reach(sn, rd, True, True)
-                or self.sn in self._ancestors(m)
+                or self.sn in self._ancestors(m.parent)
             ):
                 continue
             brackets_me = m.succ_key is not None and self.key < m.succ_key
@@ -582,7 +579,7 @@ class SortingController:
             if tm is not None and tm.accept_to == self.sn and tm.accept_id == req.rid:
                 self.request = None
                 # never under a robot that, by its own fresh message, is below me
-                safe = self.sn not in self._ancestors(tm)
+                safe = self.sn not in self._ancestors(tm.parent)
                 if safe and self._valid(req.op, req.target, msgs, rd):  # with sight as asked
                     self.parent = req.target
                     self.switches += 1
@@ -735,7 +732,7 @@ class SortingController:
                 and m.on_path
                 and m.key < self.key
                 and self._in_reach(target, rd)
-                and self.sn not in self._ancestors(m)
+                and self.sn not in self._ancestors(m.parent)
             )
         return (op, target) in self._candidates(msgs, rd)
 
@@ -747,14 +744,13 @@ class SortingController:
         if m.request_op in SIBLING_OPS:
             return self.parent != NONE and m.parent == self.parent
         if m.request_op == JUMP:  # I am on the path, the requester is not and is above me
-            me = self._message()
             return (
                 self.on_path
                 and not m.on_path
                 and m.sub_max < self.gmax
                 and self.key < m.key
                 and m.sn not in (self.parent, self.fparent)
-                and m.sn not in self._ancestors(me)  # not, as far as I can tell, above me
+                and m.sn not in self._ancestors(self.parent)  # not, as I can tell, above me
             )
         if m.request_op in ANCESTOR_OPS:
             pm = msgs.get(m.parent)

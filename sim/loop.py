@@ -105,7 +105,6 @@ class Simulation:
         self._path: list[int] = []
         self.line: dict[str, float | int | bool | None] = {}
         self.line_round: int | None = None
-        self.line_formed = False
         self.timing = dict.fromkeys(("sensing", "controllers", "bus", "physics", "metrics"), 0.0)
 
     def _add(self, rid: int, value: float, pos, heading: float) -> None:
@@ -126,6 +125,7 @@ class Simulation:
 
     # ----------------------------------------------------------------- events
     def _apply_events(self) -> None:
+        changed, added = False, []
         while self._events and self._events[0].round <= self.round:
             ev = self._events.pop(0)
             pos = self.positions_by_id()
@@ -142,8 +142,7 @@ class Simulation:
                 self.bus.forget(rid)
             if gone:
                 self._warn_if_split(f"removing {gone}")
-            if gone or ev.add:
-                self._after_event = True
+            changed = changed or bool(gone or ev.add)
             for spec in ev.add:
                 if spec.beside_rank is not None:
                     by_key = sorted(self.robots, key=lambda rid: (self.values[rid], rid))
@@ -166,8 +165,12 @@ class Simulation:
                     )
                 )
                 self._add(spec.id, spec.value, at, heading)
-                self._added.append(spec.id)
+                added.append(spec.id)
                 self.travel.setdefault(spec.id, 0.0)
+        if changed:
+            self._check_fit()
+        if added:
+            self._warn_if_split(f"adding {added}")
 
     def _check_fit(self) -> None:
         """After robots come or go, the line between the new min and max may no longer
@@ -222,13 +225,7 @@ class Simulation:
         clock = time.perf_counter
         t0 = clock()
         self.round += 1
-        self._after_event = False
-        self._added: list[int] = []
         self._apply_events()
-        if self._after_event:
-            self._check_fit()
-            if self._added:
-                self._warn_if_split(f"adding {self._added}")
         w, p = self.world, self.params
         ids = list(w.ids)
         pos = w.positions()
@@ -351,7 +348,7 @@ class Simulation:
             is_sorted,
             converged,
             electing,
-            self.line_formed,
+            bool(self.line["formed"]),
         )
 
     def _goal_errors(self, pos: dict[int, np.ndarray]) -> np.ndarray:
@@ -371,7 +368,6 @@ class Simulation:
         formed = bool(is_sorted and m["error_max"] <= tol and m["inversions"] == 0 and settled)
         if formed and self.line_round is None:
             self.line_round = self.round
-        self.line_formed = formed
         self.line = {"formed": formed, "round": self.line_round, **m}
 
     # -------------------------------------------------------------------- run

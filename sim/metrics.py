@@ -124,15 +124,9 @@ def line_measures(by_key: list[int], pos: dict[int, np.ndarray]) -> dict[str, fl
     ab = b - a
     length = float(np.hypot(*ab))
     rel = p - a
-    if length > 1e-12:
-        axis = ab / length
-        t = np.clip(rel @ axis, 0.0, length)
-        proj = rel @ axis
-    else:
-        axis = np.array([1.0, 0.0])
-        t = np.zeros(len(p))
-        proj = np.zeros(len(p))
-    closest = a + t[:, None] * axis
+    axis = ab / length if length > 1e-12 else np.array([1.0, 0.0])
+    proj = rel @ axis if length > 1e-12 else np.zeros(len(p))
+    closest = a + np.clip(proj, 0.0, length)[:, None] * axis
     err = np.hypot(*(p - closest).T)
     gaps = np.hypot(*np.diff(p, axis=0).T)
     return {

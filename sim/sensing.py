@@ -56,17 +56,12 @@ def read_all(
     empty: set[int] = set()
     for i in range(n):
         a, b = bounds[i], bounds[i + 1]
-        if heard is None:
-            nbrs = {
-                id_arr[k]: (local_list[k][0], local_list[k][1]) for k in range(a, b) if comm_list[k]
-            }
-        else:
-            got = heard.get(ids[i], empty)
-            nbrs = {
-                id_arr[k]: (local_list[k][0], local_list[k][1])
-                for k in range(a, b)
-                if comm_list[k] and id_arr[k] in got
-            }
+        got = None if heard is None else heard.get(ids[i], empty)
+        nbrs = {
+            id_arr[k]: (local_list[k][0], local_list[k][1])
+            for k in range(a, b)
+            if comm_list[k] and (got is None or id_arr[k] in got)
+        }
         discs = local[a:b][sensed[a:b]]
         out.append(Readings(nbrs, discs, tuple(walls[i]) if walls else ()))
     return out
