@@ -83,3 +83,13 @@ def test_random_placement_keeps_clear_of_obstacles():
 
     sim = Simulation(s)
     assert obstacles.clearance_ok(sim.world.positions(), s, s.avoidance.margin).all()
+
+
+@pytest.mark.parametrize("n", [30, 45])
+@pytest.mark.parametrize("seed", range(100, 104))
+def test_the_default_rule_on_seeds_no_rule_was_tuned_on(n, seed):
+    # seeds far from the 0-39 that the rules were developed and measured on
+    r = _run(f"paper-{n}", seed)
+    _no_contact(r)
+    why = straight_sorted_line(r)
+    assert not why, why
