@@ -16,6 +16,8 @@ from dataclasses import dataclass
 
 from controllers.readings import Readings, RobotParams, Vec
 
+BEHIND = 0.15  # an aim is behind a wall when the straight way to it passes this near one
+
 
 def _nearest_wall_point(readings: Readings) -> tuple[Vec, float] | None:
     best: tuple[Vec, float] | None = None
@@ -74,8 +76,10 @@ class BoundaryFollower:
             near = wall is not None and wall[1] < self.keep + params.speed
             if not (near and self.waited >= self.patience and dist > 1.0):
                 return None
-            if not _ray_hits_wall(aim, readings, params.radius + 0.3, params.sense_range):
-                return None  # the way is clear of walls: it is robots that hold me up
+            if not _ray_hits_wall(aim, readings, BEHIND, params.sense_range):
+                # the straight way crosses no wall (it may run beside one: a line along a
+                # wall): it is robots that hold me up
+                return None
             (wx, wy), _ = wall
             # follow with the boundary on the side that turns me toward the aim
             along = (wy, -wx)  # the tangent that side +1 follows

@@ -17,6 +17,7 @@ from controllers.readings import Readings, RobotParams, Segment, Vec
 
 _SAMPLE = 0.2  # spacing of points along a sensed boundary segment
 _EPS = 1e-9
+_TIE = 1e-9  # angles this close to the reference bearing are on it (mirror symmetry)
 
 
 @dataclass(frozen=True, slots=True)
@@ -100,7 +101,7 @@ def gap_centre(a1: float, d1: float, a2: float, d2: float) -> float:
     """
     if a1 > a2:
         a1, d1, a2, d2 = a2, d2, a1, d1
-    if a1 < 0 < a2:
+    if a1 < _TIE and a2 > -_TIE:  # a border on the reference counts as either side
         phi1, phi2 = abs(a1), abs(a2)
         c = math.cos(phi1 + phi2)
         norm = math.sqrt(max(_EPS, d1 * d1 + d2 * d2 + 2 * d1 * d2 * c))
@@ -120,6 +121,32 @@ class FollowTheGap:
         """The same filter looking all around and following the gap alone: a jammed robot
         backs into open space instead of waiting for a way toward its goal."""
         return FollowTheGap(alpha=1.0, beta=0.0, fov_deg=360.0, margin=self.margin)
+
+    def straight(self, step: Vec, readings: Readings, params: RobotParams) -> Filtered:
+        """The straight step, cut to the part of it that is safe. Near its goal between
+        two neighbours, a robot whose way is only shortened by the half-gap rule creeps in;
+        the gap search would send it off toward a wider gap, and back, round after round."""
+        length = math.hypot(*step)
+        if length < _EPS:
+            return Filtered((0.0, 0.0))
+        obstacles = sensed_obstacles(readings, params, self.margin)
+        safe = max_safe_length(math.atan2(step[1], step[0]), length, obstacles)
+        if safe > 1e-3:
+            return Filtered((step[0] * safe / length, step[1] * safe / length))
+        # against a neighbour: slide along it (the part of the step not toward it)
+        ahead = [o for o in obstacles if o.x * step[0] + o.y * step[1] > 0]
+        if ahead:
+            ob = min(ahead, key=lambda o: math.hypot(o.x, o.y) - o.radius)
+            d = math.hypot(ob.x, ob.y)
+            ux, uy = ob.x / d, ob.y / d
+            toward = step[0] * ux + step[1] * uy
+            tx, ty = step[0] - toward * ux, step[1] - toward * uy
+            tl = math.hypot(tx, ty)
+            if tl > 1e-6:
+                safe = max_safe_length(math.atan2(ty, tx), tl, obstacles)
+                if safe > 1e-3:
+                    return Filtered((tx * safe / tl, ty * safe / tl))
+        return Filtered((0.0, 0.0), waited=True)
 
     def __call__(self, step: Vec, readings: Readings, params: RobotParams) -> Filtered:
         gx, gy = step
@@ -172,8 +199,15 @@ def _widest_gap(
     merged: list[list[float]] = []
     for lo, hi, dlo, dhi in sorted(intervals):
         if merged and lo <= merged[-1][1]:
-            if hi > merged[-1][1]:
-                merged[-1][1], merged[-1][3] = hi, dhi
+            m = merged[-1]
+            # borders that coincide keep the nearer distance, whichever sorted first, so
+            # that a mirrored scene gives a mirrored gap
+            if abs(lo - m[0]) <= _TIE:
+                m[2] = min(m[2], dlo)
+            if hi > m[1] + _TIE:
+                m[1], m[3] = hi, dhi
+            elif abs(hi - m[1]) <= _TIE:
+                m[1], m[3] = max(hi, m[1]), min(m[3], dhi)
         else:
             merged.append([lo, hi, dlo, dhi])
     gaps = []

@@ -56,3 +56,6 @@ class Message:
     to_min: Vec | None = None  # vector to the min along the primary tree (None: unknown)
     to_max: Vec | None = None  # vector to the max along the path (None: unknown)
     length: int = 0  # robots on the main path, passed back from the max (0: not known)
+    # ``slots`` rule: the tree neighbour whose edge held my step back last round; it comes
+    # my way, so that a chain can follow a robot out of a pocket instead of pinning it
+    tug: int = NONE

@@ -10,12 +10,13 @@ import numpy as np
 from controllers.avoidance import AvoidanceFilter, make_filter
 from controllers.bug import BoundaryFollower
 from controllers.connectivity import limit_step, pull_back
-from controllers.messages import Message
+from controllers.messages import NONE, Message
 from controllers.readings import Readings, RobotParams, Vec
-from controllers.sorting import SortingController
+from controllers.sorting import Decision, SortingController
 
 STUCK_ROUNDS = 3  # a robot this long without progress is jammed
 ESCAPE_ROUNDS = 5  # and then follows the widest gap all around for this long
+CREEP = 6.0  # within this many radii of its aim, a robot takes the free part of the way
 
 
 @dataclass(frozen=True, slots=True)
@@ -39,6 +40,8 @@ class Robot:
         self.avoid = make_filter(avoidance) if isinstance(avoidance, str) else avoidance
         # a filter that can also get a robot out of a jam (see ``escape``)
         self.escape = getattr(self.avoid, "escape", None)
+        # and one that can creep straight into a tight place (slots rule, see ``CREEP``)
+        self.creep = getattr(self.avoid, "straight", None)
         self.stuck = 0  # rounds in a row with a goal and (almost) no way toward it
         self.escaping = 0  # rounds left in escape mode
         # slots rule: behind a concave obstacle, follow its boundary (controllers/bug.py)
@@ -59,6 +62,16 @@ class Robot:
             self.escaping -= 1
             avoid = self.escape
         f = avoid(goal, readings, p)
+        creeping = False
+        if (
+            self.creep is not None
+            and self.follower is not None
+            and not self.follower.active
+            and math.hypot(*self.brain.aim) < CREEP * p.radius
+        ):
+            c = self.creep(goal, readings, p)
+            if math.hypot(*c.step) >= 1e-3:  # slow, but on the way: not stuck
+                f, creeping = c, True
         step = limit_step(f.step, d.keep, p.safe_link, p.speed)
         if step == (0.0, 0.0) and not self.brain.anchored:
             back = pull_back(list(d.keep), p.safe_link, p.speed)
@@ -67,10 +80,27 @@ class Robot:
                 step = limit_step(f.step, d.keep, p.safe_link, p.speed)
         want = math.hypot(*goal)
         got = math.hypot(*step)
-        if want > 0.05 and got < 0.1 * want:
+        held_by = _holder(f.step, step, d, p) if self.follower is not None else NONE
+        # within a disc of its aim, a robot is as good as there: escaping would only take
+        # it away and back, over and over (slots rule; the paper's rule is unchanged)
+        near = self.follower is not None and math.hypot(*self.brain.aim) < 2 * p.radius
+        if want > 0.05 and got < 0.1 * want and not (near or creeping):
             self.stuck += 1
             if self.stuck >= STUCK_ROUNDS and self.escape is not None:
                 self.escaping, self.stuck = ESCAPE_ROUNDS, 0
         else:
             self.stuck = 0
-        return Command(self.brain.moved(step), step, f.waited)
+        return Command(self.brain.moved(step, held_by), step, f.waited)
+
+
+def _holder(wanted: Vec, got: Vec, d: Decision, p: RobotParams) -> int:
+    """The tree neighbour whose edge cut most of my step (NONE if none did)."""
+    w = math.hypot(*wanted)
+    if w < 0.05 or math.hypot(*got) > 0.5 * w:
+        return NONE
+    worst, frac = NONE, 1.0
+    for sn, q in zip(d.keep_ids, d.keep, strict=True):
+        f = math.hypot(*limit_step(wanted, (q,), p.safe_link, p.speed)) / w
+        if f < frac - 1e-9:
+            worst, frac = sn, f
+    return worst if frac < 0.5 else NONE

@@ -27,6 +27,9 @@ from controllers.messages import (
 from controllers.readings import Readings, RobotParams, Vec
 from controllers.slots import ZERO, beside_gap, slot, theta_from, turn
 
+GO_HOLD = 4  # rounds a robot holds still after its tree goes (covers a bus delay of 3)
+TUG_SLACK = 3.0  # a tugged robot gives its tugger this much room inside the safe link
+
 
 @dataclass(frozen=True, slots=True)
 class Decision:
@@ -35,6 +38,7 @@ class Decision:
     # tree neighbours (own frame, slack for a position last heard some rounds ago) that the
     # step must stay in range of
     keep: tuple[Kept, ...]
+    keep_ids: tuple[int, ...] = ()  # the serial number of each kept neighbour
 
 
 @dataclass(slots=True)
@@ -112,6 +116,10 @@ class SortingController:
         self._lane_side = 0.0
         self._off_path = 0  # rounds in a row off the main path
         self._accepted_at = -100  # round I last accepted a request
+        self.held_by = NONE  # the tree neighbour whose edge cut my last step (tug)
+        self._tuggers: list[int] = []  # tree neighbours that told me I hold them back
+        self._keep_ids: tuple[int, ...] = ()
+        self._go_round: int | None = None  # the round I joined a tree that goes
         # experimental line-of-sight rule: on, and rounds an operation has been held up by it
         self._sight = params.line_of_sight
         self._sight_wait = 0
@@ -123,13 +131,14 @@ class SortingController:
         edge to them is for the other end to shrink."""
         return self.go and (self.parent == NONE or self.key == self.gmax)
 
-    def moved(self, step: Vec) -> Message:
+    def moved(self, step: Vec, held_by: int = NONE) -> Message:
         """My own commanded step this round, and the message that goes out after it.
 
         Remembered neighbours shift the other way. My vectors to the ends are corrected by
         the step too: a receiver adds them to where it senses me next round, after this
         step, so the chain along the path is exact instead of one round behind per hop.
         """
+        self.held_by = held_by if self.slots else NONE
         sx, sy = step
         if sx == 0.0 and sy == 0.0:
             return self._message()
@@ -176,11 +185,19 @@ class SortingController:
 
         if self.slots:
             self._align(msgs, readings)
+            now = self.round
+            self._tuggers = [
+                sn
+                for sn, (m, t) in self.heard.items()
+                if m.tug == self.sn and t >= now - 1 and m.epoch == self.epoch
+            ]
         if not self.go:
             self._elect(msgs, readings)
         if self.go:
             self._feedback(msgs)
             self._freshness(msgs, readings)
+        if self.go and self._go_round is None:
+            self._go_round = self.round
         if self.go:
             self._handshake(msgs, readings)
             self._feedback(msgs)
@@ -188,8 +205,8 @@ class SortingController:
                 self._chain(msgs, readings)
             goal, keep = self._motion(readings)
         else:
-            goal, keep = self._toward(self.approach, readings), ()
-        return Decision(self._message(), goal, keep)
+            goal, keep, self._keep_ids = self._toward(self.approach, readings), (), ()
+        return Decision(self._message(), goal, keep, self._keep_ids)
 
     # ---------------------------------------------------------- fault recovery
     def _restart(self, epoch: int) -> None:
@@ -197,6 +214,7 @@ class SortingController:
         self.epoch = epoch
         self.root, self.dist, self.parent = self.key, 0, NONE
         self.stable, self.complete, self.go = 0, False, False
+        self._go_round = None
         self.children = []
         self.sub_max = self.gmax = self.key
         self.on_path, self.fparent = False, NONE
@@ -767,14 +785,27 @@ class SortingController:
             tree.add(self.accepted.child)
         tree.discard(NONE)
         speed = self.p.speed
-        keep = tuple((*nb[sn], self.age.get(sn, 0) * speed) for sn in tree if sn in nb)
-        if self.parent == NONE or self.key == self.gmax:
+        self._keep_ids = ids = tuple(sn for sn in tree if sn in nb)
+        keep = tuple((*nb[sn], self.age.get(sn, 0) * speed) for sn in ids)
+        if self.slots and self.round - self._go_round < GO_HOLD:
+            # a robot that chose me as parent while my go was on its way to it is my child
+            # before its message says so, over a slow bus: hold still until I hear it
+            return (0.0, 0.0), keep
+        tuggers = [sn for sn in self._tuggers if sn in ids]
+        end = self.parent == NONE or self.key == self.gmax
+        if end and not tuggers:
             return (0.0, 0.0), keep  # the min and the max hold still
         pp = nb.get(self.parent)
-        if pp is None:
+        if pp is None and not end:
             return (0.0, 0.0), keep
         target = self.approach
-        if target != NONE and target in nb:
+        if tuggers:  # a tree neighbour is held back by our edge: go its way (even an end)
+            tx, ty = nb[max(tuggers, key=lambda sn: math.hypot(*nb[sn]))]
+            d = math.hypot(tx, ty)
+            near = self.p.safe_link - TUG_SLACK
+            f = max(0.0, d - near) / d if d > 1e-9 else 0.0
+            gx, gy = tx * f, ty * f
+        elif target != NONE and target in nb:
             gx, gy = self._toward(target, rd)
         elif self.on_path:
             goal = self._slot_goal() if self.slots else None
@@ -859,7 +890,10 @@ class SortingController:
         mx, my = -goal[0], -goal[1]  # me, relative to my slot
         along, across = mx * ax + my * ay, mx * nx + my * ny
         if self._lane_side == 0.0:
-            if abs(across) < 0.5:
+            plus, minus = self._walled((nx, ny), across, rd)
+            if plus != minus:  # a lane against a wall would be no lane at all
+                self._lane_side = -1.0 if plus else 1.0
+            elif abs(across) < 0.5:
                 self._lane_side = self._freer_side((nx, ny), rd)
             else:
                 self._lane_side = 1.0 if across > 0 else -1.0
@@ -873,6 +907,19 @@ class SortingController:
         off = lane - across
         w = max(0.0, min(1.0, 1.0 - abs(off) / 1.2))
         return (-ax * along * w + nx * off, -ay * along * w + ny * off)
+
+    def _walled(self, n: Vec, across: float, rd: Readings) -> tuple[bool, bool]:
+        """Whether a sensed boundary leaves no room for a lane on the + and - sides of
+        the line (``n`` its normal, ``across`` my offset from it)."""
+        room = self.p.lane + self.p.radius + self.p.clearance + 0.3
+        plus = minus = False
+        for seg in rd.walls:
+            (ax, ay), (bx, by) = seg.a, seg.b
+            for t in (0.0, 0.25, 0.5, 0.75, 1.0):
+                c = across + (ax + (bx - ax) * t) * n[0] + (ay + (by - ay) * t) * n[1]
+                plus = plus or 0 < c < room
+                minus = minus or -room < c <= 0
+        return plus, minus
 
     def _freer_side(self, n: Vec, rd: Readings) -> float:
         """+1 or -1 along ``n``: the side with fewer sensed discs and boundary points."""
@@ -965,4 +1012,5 @@ class SortingController:
             to_min=self.to_min if self.slots else None,
             to_max=self.to_max if self.slots else None,
             length=self.length if self.slots else 0,
+            tug=self.held_by,
         )

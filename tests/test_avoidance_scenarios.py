@@ -23,18 +23,7 @@ def _no_contact(r: dict) -> None:
     assert r["tree_breaks"] == 0 and r["disconnections"] == 0 and r["tree_violations"] == 0
 
 
-KNOWN_JAMS = {(60, 1)}  # README, "What is left": listed, not hidden
-RUNS = [
-    pytest.param(
-        n,
-        seed,
-        marks=pytest.mark.xfail(strict=True, reason="known jam beside a tight gap")
-        if (n, seed) in KNOWN_JAMS
-        else (),
-    )
-    for n in (15, 30, 45, 60)
-    for seed in range(10)
-]
+RUNS = [(n, seed) for n in (15, 30, 45, 60) for seed in range(10)]
 
 
 @pytest.mark.parametrize("n, seed", RUNS)
@@ -62,9 +51,18 @@ def test_the_paper_rule_never_touches(name, seed):
         assert sorted_on_line(r)
 
 
-@pytest.mark.parametrize("name", ["obstacle-disc", "obstacle-concave"])
-def test_obstacle_scenarios_converge_clear_of_obstacles(name):
-    r = _run(name)
+@pytest.mark.parametrize(
+    "name, seed",
+    [
+        ("obstacle-disc", 0),
+        ("obstacle-concave", 0),
+        ("obstacle-peg", 0),
+        ("corridor-40", 0),
+        ("corridor-40", 2),  # jammed beside its slot until robots crept in
+    ],
+)
+def test_obstacle_scenarios_converge_clear_of_obstacles(name, seed):
+    r = _run(name, seed)
     _no_contact(r)
     assert r["converged"] and not straight_sorted_line(r)
     s = sc.load(f"scenarios/{name}.yaml")

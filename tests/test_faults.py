@@ -1,7 +1,7 @@
 """Faults the swarm survives: message loss, latency, sensing noise (scenarios/faults/)."""
 
 import pytest
-from physical import sorted_on_line
+from physical import sorted_on_line, straight_sorted_line
 
 from sim import scenario as sc
 from sim.loop import run
@@ -21,6 +21,14 @@ def test_unreliable_bus(name):
     if s.bus.drop > 0:
         share = r["messages"]["dropped"] / (r["messages"]["delivered"] + r["messages"]["dropped"])
         assert abs(share - s.bus.drop) < 0.02
+
+
+def test_a_slow_bus_breaks_no_edge_when_the_tree_goes():
+    # seed 7 broke a tree edge: a robot chose a parent whose go was still on its way to it,
+    # and the parent moved off before it heard of its new child
+    r = run(sc.load("scenarios/faults/delay-2.yaml").with_overrides(seed=7)).to_dict()
+    _check(r)
+    assert not straight_sorted_line(r)
 
 
 @pytest.mark.parametrize("seed", range(5))
