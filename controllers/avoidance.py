@@ -1,39 +1,39 @@
-"""Collision-avoidance filters: turn a desired step into a commanded one, from local sensing.
+"""The registry of collision-avoidance filters: a scenario's ``avoidance.method`` names one.
 
-``none`` passes the step through (the paper's baseline). Follow-the-gap comes with its own
-module; every filter has the signature of ``AvoidanceFilter``.
+A filter turns a desired step into a commanded one from local sensing, with the signature
+of ``AvoidanceFilter`` (``controllers/filtered.py``). ``none`` passes the step through (the
+paper's baseline); follow-the-gap lives in ``controllers/fgm.py``. A new method is one entry
+in ``FILTERS``: a factory from the scenario's avoidance parameters.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Protocol
+from collections.abc import Callable
 
+from controllers.fgm import FollowTheGap
+from controllers.filtered import AvoidanceFilter, Filtered
 from controllers.readings import Readings, RobotParams, Vec
 
-
-@dataclass(frozen=True, slots=True)
-class Filtered:
-    step: Vec
-    waited: bool = False  # no way through this round: the robot stands still
-
-
-class AvoidanceFilter(Protocol):
-    def __call__(self, step: Vec, readings: Readings, params: RobotParams) -> Filtered: ...
+__all__ = ["FILTERS", "AvoidanceFilter", "Filtered", "make_filter", "no_avoidance"]
 
 
 def no_avoidance(step: Vec, readings: Readings, params: RobotParams) -> Filtered:
     return Filtered(step)
 
 
+# method -> factory(alpha, beta, fov_deg, margin)
+FILTERS: dict[str, Callable[[float, float, float, float], AvoidanceFilter]] = {
+    "none": lambda alpha, beta, fov_deg, margin: no_avoidance,
+    "fgm": lambda alpha, beta, fov_deg, margin: FollowTheGap(alpha, beta, fov_deg, margin),
+}
+
+
 def make_filter(
     method: str, alpha: float = 1.0, beta: float = 1.0, fov_deg: float = 180.0, margin: float = 0.1
 ) -> AvoidanceFilter:
     """The filter a scenario's ``avoidance`` section names."""
-    if method == "none":
-        return no_avoidance
-    if method == "fgm":
-        from controllers.fgm import FollowTheGap
-
-        return FollowTheGap(alpha=alpha, beta=beta, fov_deg=fov_deg, margin=margin)
-    raise ValueError(f"unknown avoidance method {method!r}")
+    try:
+        factory = FILTERS[method]
+    except KeyError:
+        raise ValueError(f"unknown avoidance method {method!r}") from None
+    return factory(alpha, beta, fov_deg, margin)

@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from controllers.avoidance import Filtered
+from controllers.filtered import Filtered
 from controllers.readings import Readings, RobotParams, Segment, Vec
 
 _SAMPLE = 0.2  # spacing of points along a sensed boundary segment

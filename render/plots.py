@@ -9,23 +9,14 @@ from pathlib import Path
 
 import matplotlib
 
+from sim.mode import Mode
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 
 def mode_of(r: dict) -> str:
-    if r["avoidance"] != "none":
-        name = r["avoidance"]
-    else:
-        name = "none (solid discs)" if r.get("solid", True) else "none (point robots)"
-    pairs = r.get("goal_pairs", 1)
-    if pairs != 1:
-        name = f"{name}, goal pairs {pairs}"
-    if r.get("rule", "paper") != "paper":
-        name = f"{name}, rule {r['rule']}"
-    if r.get("until") == "line":
-        name = f"{name}, until line"
-    return name
+    return Mode.of(r).title
 
 
 def load_results(paths: list[str | Path]) -> list[dict]:

@@ -5,20 +5,12 @@ from __future__ import annotations
 import statistics
 from collections import defaultdict
 
+from sim.mode import Mode
+
 
 def mode(row: dict) -> str:
-    """fgm, none (solid discs, no avoidance) or point (no avoidance, discs pass through);
-    ``+k4`` and so on when the goal is not the paper's midpoint rule, ``/paper`` for the
-    paper's rule (the default rule, slots, has no suffix)."""
-    name = str(row["avoidance"])
-    if row["avoidance"] == "none" and str(row.get("solid")) == "False":
-        name = "point"
-    pairs = int(row.get("goal_pairs") or 1)
-    if pairs != 1:
-        name = f"{name}+k{pairs}"
-    if (row.get("rule") or "paper") == "paper":
-        name = f"{name}/paper"
-    return name
+    """The run's mode label (``sim/mode.py``): ``fgm``, ``point``, ``none+k4/paper``..."""
+    return Mode.of(row).label
 
 
 def _true(v) -> bool:

@@ -22,6 +22,7 @@ from pathlib import Path
 from sim import scenario as sc
 from sim import summary
 from sim.errors import ScenarioError
+from sim.mode import Mode
 from sim.result import write_atomic
 
 COLUMNS = [
@@ -210,8 +211,10 @@ def sweep(
 
 
 def _mode(avoidance: str) -> tuple[str, bool | None]:
-    """``point`` is Zhou's point robots: no avoidance, discs that pass through each other."""
-    return ("none", False) if avoidance == "point" else (avoidance, None)
+    """A job's avoidance and discs from a mode label (``point`` is Zhou's point robots: no
+    avoidance, discs that pass through each other); solid None: as the scenario says."""
+    m = Mode.parse(avoidance)
+    return m.avoidance, (None if m.solid else False)
 
 
 def run_jobs(jobs: list[Job], out: str | Path, pool: Executor, progress: bool = True) -> dict:

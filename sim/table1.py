@@ -8,20 +8,22 @@ sweep (``sim.sweep``), so they are kept in ``--out`` and a second call only adds
 from __future__ import annotations
 
 import statistics
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from sim.errors import ScenarioError
+from sim.mode import Mode
 from sim.sweep import Job, Store, executor, run_jobs
 
 PAPER = {15: (132, 138), 30: (155, 230), 45: (174, 1252), 60: (196, 2960)}
 MODES = {
-    "point": ("none", False),
-    "solid": ("none", True),
-    "fgm": ("fgm", True),
-}  # (avoidance, solid)
+    "point": Mode("none", solid=False),
+    "solid": Mode("none"),
+    "fgm": Mode("fgm"),
+}  # Table 1's columns, whatever rule and goal pairs the table is run with
 # and the FGM runs once more, going on until the line is straight (stop.until: line)
 LINE_MODE = "fgm-line"
+COLUMNS = {**MODES, LINE_MODE: Mode("fgm", until="line")}
 
 
 @dataclass(frozen=True)
@@ -45,16 +47,20 @@ def jobs(sizes: list[int], seeds: int, goal_pairs: int = 1, rule: str = "paper")
         f = f"scenarios/paper-{n}.yaml"
         for seed in range(seeds):
             out += [
-                Job(f, seed, avoidance, solid, k, rule=rule) for avoidance, solid in MODES.values()
+                Job(f, seed, m.avoidance, m.solid, k, rule=rule, until=until_of(m))
+                for m in COLUMNS.values()
             ]
-            out.append(Job(f, seed, "fgm", True, k, rule=rule, until="line"))
     return out
 
 
+def until_of(m: Mode) -> str | None:
+    return m.until if m.until != "goal" else None  # None: as the scenario says
+
+
 def mode_of(result: dict) -> str:
-    if result["avoidance"] == "fgm":
-        return LINE_MODE if result.get("until") == "line" else "fgm"
-    return "solid" if result["solid"] else "point"
+    """The column of Table 1 a result goes in."""
+    m = replace(Mode.of(result), goal_pairs=1, rule="slots")
+    return next(name for name, col in COLUMNS.items() if col == m)
 
 
 def rows_of(records: list[dict]) -> list[Row]:
