@@ -62,12 +62,14 @@ class Robot:
             self.escaping -= 1
             avoid = self.escape
         f = avoid(goal, readings, p)
+        slots = self.follower is not None  # the follower exists only under the slots rule
+        to_aim = math.hypot(*self.brain.aim)
         creeping = False
         if (
-            self.creep is not None
-            and self.follower is not None
+            slots
+            and self.creep is not None
             and not self.follower.active
-            and math.hypot(*self.brain.aim) < CREEP * p.radius
+            and to_aim < CREEP * p.radius
         ):
             c = self.creep(goal, readings, p)
             if math.hypot(*c.step) >= 1e-3:  # slow, but on the way: not stuck
@@ -80,10 +82,10 @@ class Robot:
                 step = limit_step(f.step, d.keep, p.safe_link, p.speed)
         want = math.hypot(*goal)
         got = math.hypot(*step)
-        held_by = _holder(f.step, step, d, p) if self.follower is not None else NONE
+        held_by = _holder(f.step, step, d, p) if slots else NONE
         # within a disc of its aim, a robot is as good as there: escaping would only take
         # it away and back, over and over (slots rule; the paper's rule is unchanged)
-        near = self.follower is not None and math.hypot(*self.brain.aim) < 2 * p.radius
+        near = slots and to_aim < 2 * p.radius
         if want > 0.05 and got < 0.1 * want and not (near or creeping):
             self.stuck += 1
             if self.stuck >= STUCK_ROUNDS and self.escape is not None:
