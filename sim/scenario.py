@@ -65,7 +65,7 @@ class AddedRobot(RobotSpec):
 class Robots(_Strict):
     count: int | None = Field(default=None, ge=2, le=1_000_000)
     radius: float = Field(default=0.5, gt=0, le=1e4)
-    speed: float = Field(default=1.0, gt=0, le=1e4)
+    speed: float = Field(default=1.0, ge=1e-6, le=1e4)  # slower: no finite bound
     comm_range: float = Field(default=25.0, gt=0, le=1e6)
     sense_range: float = Field(default=5.0, gt=0, le=1e6)
     placement: Literal["random"] = "random"
