@@ -42,6 +42,8 @@ class Robot:
         self.escape = getattr(self.avoid, "escape", None)
         # and one that can creep straight into a tight place (slots rule, see ``CREEP``)
         self.creep = getattr(self.avoid, "straight", None)
+        # and one that wants the step finally taken, as its odometry (ORCA)
+        self.odometry = getattr(self.avoid, "commanded", None)
         self.stuck = 0  # rounds in a row with a goal and (almost) no way toward it
         self.escaping = 0  # rounds left in escape mode
         # slots rule: behind a concave obstacle, follow its boundary (controllers/bug.py)
@@ -92,6 +94,8 @@ class Robot:
                 self.escaping, self.stuck = ESCAPE_ROUNDS, 0
         else:
             self.stuck = 0
+        if self.odometry is not None:
+            self.odometry(step)
         return Command(self.brain.moved(step, held_by), step, f.waited)
 
 

@@ -26,7 +26,7 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--gif-size", type=int, default=480, help="frame width in pixels")
     run.add_argument("--png", help="write the final frame here")
     run.add_argument("--seed", type=int)
-    run.add_argument("--avoidance", choices=["none", "fgm"])
+    run.add_argument("--avoidance", choices=["none", "fgm", "orca"])
     run.add_argument("--max-rounds", type=int)
     run.add_argument("--goal-pairs", type=int, help="sorting.goal_pairs (1: the paper's rule)")
     run.add_argument("--rule", choices=["paper", "slots"], help="sorting.rule")
@@ -64,7 +64,7 @@ def _parser() -> argparse.ArgumentParser:
     sw.add_argument(
         "--avoidance",
         default="none,fgm",
-        help="comma-separated: none, fgm, point (no avoidance, solid: false)",
+        help="comma-separated: none, fgm, orca, point (no avoidance, solid: false)",
     )
     sw.add_argument("--out", required=True, help="folder: runs/*.json and results.csv")
     sw.add_argument("--workers", type=int, default=None)

@@ -11,6 +11,7 @@ import numpy as np
 
 from controllers.avoidance import make_filter
 from controllers.messages import NONE
+from controllers.orca import OrcaParams
 from controllers.readings import RobotParams, Segment
 from controllers.robot import Robot
 from sim import metrics, obstacles
@@ -66,7 +67,11 @@ class Simulation:
             else:
                 self.world.add_polygon_obstacle(ob.polygon)
         av = s.avoidance
-        self.avoidance = make_filter(av.method, av.alpha, av.beta, av.fov_deg, av.margin)
+        orca = OrcaParams(**av.orca.model_dump())
+        # one filter per robot: a filter may keep state of its own robot's readings
+        self._filter = lambda: make_filter(
+            av.method, av.alpha, av.beta, av.fov_deg, av.margin, orca
+        )
         self._segments = obstacles.segments(s)
         self.bus = Bus(s.bus.drop, s.bus.delay, bus_rng)
         self.robots: dict[int, Robot] = {}
@@ -109,7 +114,7 @@ class Simulation:
 
     def _add(self, rid: int, value: float, pos, heading: float) -> None:
         rng = np.random.default_rng([self.scenario.seed, rid, 1])
-        self.robots[rid] = Robot(rid, value, self.params, self.avoidance, rng)
+        self.robots[rid] = Robot(rid, value, self.params, self._filter(), rng)
         self.values[rid] = value
         self.world.add_robot(rid, pos, heading)
 

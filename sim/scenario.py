@@ -83,8 +83,18 @@ class Robots(_Strict):
         return self
 
 
+class OrcaSection(_Strict):
+    """ORCA's own parameters (``avoidance.method: orca``), in rounds and world units."""
+
+    time_horizon: float = Field(default=3.0, gt=0, le=1e6)
+    time_horizon_obst: float = Field(default=1.5, gt=0, le=1e6)
+    neighbor_dist: float = Field(default=5.0, gt=0, le=1e6)
+    max_neighbors: int = Field(default=10, ge=1, le=10_000)
+    padding: float = Field(default=0.05, ge=0, le=1e6)
+
+
 class Avoidance(_Strict):
-    method: Literal["none", "fgm"] = "fgm"
+    method: Literal["none", "fgm", "orca"] = "fgm"
     alpha: float = Field(default=1.0, ge=0)
     beta: float = Field(default=1.0, ge=0)
     fov_deg: float = Field(default=180.0, gt=0, le=360)
@@ -92,6 +102,7 @@ class Avoidance(_Strict):
     # experimental: a robot takes a new parent only if no path robot it senses lies across
     # the segment to it (see the README); off by default, which is the paper's algorithm
     line_of_sight: bool = False
+    orca: OrcaSection = OrcaSection()
 
 
 class Sorting(_Strict):
@@ -245,6 +256,7 @@ def from_dict(data: Any, source: str = "<dict>", name: str | None = None) -> Sce
         key, msg = _first_error(exc)
         raise ScenarioError(source, msg, key) from None
     _check_physics(scenario, source)
+    _check_orca(scenario, source)
     _check_obstacles(scenario, source)
     _check_explicit_robots(scenario, source)
     _check_events(scenario, source)
@@ -283,6 +295,18 @@ def _check_physics(s: Scenario, source: str) -> None:
             f"{SUBSTEP_FRACTION:g} x robots.radius per substep; discs could pass through "
             f"each other (use physics.substeps >= {need})",
             "physics.substeps",
+        )
+
+
+def _check_orca(s: Scenario, source: str) -> None:
+    """ORCA may only count the discs a robot senses."""
+    o = s.avoidance.orca
+    if o.neighbor_dist > s.robots.sense_range:
+        raise ScenarioError(
+            source,
+            f"{o.neighbor_dist:g} is beyond robots.sense_range ({s.robots.sense_range:g}): "
+            "a robot cannot avoid discs it does not sense",
+            "avoidance.orca.neighbor_dist",
         )
 
 

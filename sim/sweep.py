@@ -19,6 +19,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
+from controllers.avoidance import FILTERS
 from sim import scenario as sc
 from sim import summary
 from sim.errors import ScenarioError
@@ -254,9 +255,10 @@ def main(
     rule: str | None = None,
 ) -> int:
     methods = [a.strip() for a in avoidance.split(",") if a.strip()]
+    known = ", ".join([*FILTERS, "point"])
     for m in methods:
-        if m not in ("none", "fgm", "point"):
-            raise ScenarioError("--avoidance", f"unknown method {m!r} (none, fgm, point)")
+        if m != "point" and m not in FILTERS:
+            raise ScenarioError("--avoidance", f"unknown method {m!r} ({known})")
     seed_range = parse_seeds(seeds)
     pairs = parse_goal_pairs(goal_pairs)
     rules = parse_rules(rule)

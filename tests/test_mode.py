@@ -39,7 +39,7 @@ def test_rows_of_results_and_csv_files_get_their_label(row, label):
     assert Mode.of(row).label == label
 
 
-@pytest.mark.parametrize("bad", ["orca", "fgm+k0", "fgm+kx", "fgm/bogus", "fgm@never", "fgm/slots"])
+@pytest.mark.parametrize("bad", ["rvo", "fgm+k0", "fgm+kx", "fgm/bogus", "fgm@never", "fgm/slots"])
 def test_a_label_that_names_no_mode_is_refused(bad):
     with pytest.raises(ValueError, match="mode"):
         Mode.parse(bad)
