@@ -12,11 +12,13 @@ os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
 
 import itertools
+from collections import deque
 
 import numpy as np
 import pygame
 from matplotlib import colormaps
 
+from render.camera import Camera
 from sim import metrics, obstacles
 
 BACKGROUND = (250, 250, 247)
@@ -27,6 +29,8 @@ FEEDBACK = (0, 0, 0)  # feedback-tree edges: black
 CONTACT = (230, 30, 30)
 TEXT = (20, 20, 20)
 CAPTION_H = 28
+LABEL_MIN_PX = 5  # robots drawn smaller than this radius get no value label (it would
+# cover its neighbours)
 _CMAP = (np.array(colormaps["viridis"](np.linspace(0, 1, 256)))[:, :3] * 255).astype(int)
 
 
@@ -46,35 +50,48 @@ def status(sim, info) -> str:
 
 
 class Painter:
-    """Draws frames of one simulation at ``size`` pixels wide."""
+    """Draws frames of one simulation at ``size`` pixels wide, framed by ``camera``
+    (``render/camera.py``: ``swarm`` follows the robots, ``world`` shows it all), with
+    each robot's last ``trails`` frames drawn behind it."""
 
-    def __init__(self, sim, size: int = 480) -> None:
+    def __init__(self, sim, size: int = 480, camera: str = "swarm", trails: int = 0) -> None:
         if not pygame.font.get_init():
             pygame.font.init()
         self.sim = sim
         w, h = sim.scenario.world.size
-        self.scale = size / w
-        self.size = (size, round(h * self.scale) + CAPTION_H)
+        self.size = (size, round(h * size / w) + CAPTION_H)
+        self.camera = Camera((w, h), size, self.size[1] - CAPTION_H, camera)
         self.font = pygame.font.Font(None, 16)
         self.caption_font = pygame.font.Font(None, 20)
         self.polys = obstacles.polygons(sim.scenario)
         values = list(sim.values.values())
         self.lo, self.hi = min(values), max(values)
+        self.trails = trails
+        self._trail: dict[int, deque] = {}
+
+    @property
+    def scale(self) -> float:
+        return self.camera.scale
 
     def to_px(self, x: float, y: float) -> tuple[int, int]:
-        h = self.sim.scenario.world.size[1]
-        return round(x * self.scale), round((h - y) * self.scale)
+        return self.camera.to_px(x, y)
 
     def draw(self, info=None) -> np.ndarray:
         """The frame as an (height, width, 3) uint8 array."""
         sim = self.sim
+        pos = sim.positions_by_id()
+        if pos:
+            self.camera.follow(np.array(list(pos.values())), sim.params.radius)
         surf = pygame.Surface(self.size)
         surf.fill(BACKGROUND)
-        w, _h = sim.scenario.world.size
-        pygame.draw.rect(surf, WALL, (0, 0, *self.to_px(w, 0)), 2)
+        w, h = sim.scenario.world.size
+        x0, y0 = self.to_px(0, h)
+        x1, y1 = self.to_px(w, 0)
+        pygame.draw.rect(surf, WALL, (x0, y0, x1 - x0, y1 - y0), 2)
         for poly in self.polys:
             pygame.draw.polygon(surf, OBSTACLE, [self.to_px(*p) for p in poly])
-        pos = sim.positions_by_id()
+        if self.trails:
+            self._draw_trails(surf, pos)
         parents = sim.parents()
         path = metrics.main_path(parents, sim.keys())
         on_path = set(path)
@@ -88,7 +105,7 @@ class Painter:
                     pygame.draw.line(surf, PRIMARY, a, b, 1)
         r_px = max(2, round(sim.params.radius * self.scale))
         in_contact = sim.world.in_contact
-        show_values = len(pos) <= 60
+        show_values = len(pos) <= 60 and r_px >= LABEL_MIN_PX
         for rid, p in pos.items():
             c = self.to_px(*p)
             colour = value_colour(sim.values[rid], self.lo, self.hi)
@@ -109,3 +126,15 @@ class Painter:
         pygame.draw.rect(surf, (235, 235, 230), (0, y0, self.size[0], CAPTION_H))
         surf.blit(self.caption_font.render(caption, True, TEXT), (6, y0 + 6))
         return np.ascontiguousarray(pygame.surfarray.array3d(surf).transpose(1, 0, 2))
+
+    def _draw_trails(self, surf: pygame.Surface, pos: dict) -> None:
+        """Where each robot was in the last frames: a thin line in a pale version of its
+        colour (trails are of world points, so they stay put as the camera moves)."""
+        for rid, p in pos.items():
+            tr = self._trail.setdefault(rid, deque(maxlen=self.trails + 1))
+            tr.append((float(p[0]), float(p[1])))
+            if len(tr) < 2:
+                continue
+            c = value_colour(self.sim.values[rid], self.lo, self.hi)
+            pale = tuple(int(v + (255 - v) * 0.55) for v in c)
+            pygame.draw.lines(surf, pale, False, [self.to_px(*q) for q in tr], 1)

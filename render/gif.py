@@ -15,8 +15,16 @@ HOLD_MS = 2500  # the last frame stays this long, so a viewer sees the sorted li
 class Recorder:
     """Use as ``Simulation.run(on_round=recorder)``: takes a frame every ``every`` rounds."""
 
-    def __init__(self, sim, every: int = 5, size: int = 480, keep_frames: bool = True) -> None:
-        self.painter = Painter(sim, size)
+    def __init__(
+        self,
+        sim,
+        every: int = 5,
+        size: int = 480,
+        keep_frames: bool = True,
+        camera: str = "swarm",
+        trails: int = 0,
+    ) -> None:
+        self.painter = Painter(sim, size, camera, trails)
         self.every = every
         self.keep = keep_frames
         self.frames: list[np.ndarray] = []

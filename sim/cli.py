@@ -25,6 +25,11 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--gif-every", type=int, default=5, help="a frame every K rounds")
     run.add_argument("--gif-size", type=int, default=480, help="frame width in pixels")
     run.add_argument("--png", help="write the final frame here")
+    run.add_argument(
+        "--camera", choices=["swarm", "world"], default="swarm",
+        help="frame the swarm (following it) or the whole world",
+    )  # fmt: skip
+    run.add_argument("--trails", type=int, default=0, help="draw each robot's last N frames")
     run.add_argument("--seed", type=int)
     run.add_argument("--avoidance", choices=["none", "fgm", "orca"])
     run.add_argument("--max-rounds", type=int)
@@ -154,14 +159,17 @@ def cmd_run(args: argparse.Namespace) -> int:
     sim = Simulation(s, source=args.scenario)
     for w in sim.warnings:
         print(f"warning: {args.scenario}: {w}", file=sys.stderr)
-    if args.gif_every < 1 or args.gif_size < 32:
+    if args.gif_every < 1 or args.gif_size < 32 or args.trails < 0:
         key = "--gif-every" if args.gif_every < 1 else "--gif-size"
-        raise ScenarioError(args.scenario, "must be >= 1 (size >= 32)", key)
+        key = "--trails" if args.trails < 0 else key
+        raise ScenarioError(args.scenario, "must be >= 1 (size >= 32, trails >= 0)", key)
     recorder = None
     if args.gif or args.png:
         from render.gif import Recorder
 
-        recorder = Recorder(sim, args.gif_every, args.gif_size, keep_frames=bool(args.gif))
+        recorder = Recorder(
+            sim, args.gif_every, args.gif_size, bool(args.gif), args.camera, args.trails
+        )
     stop = _Interrupt()
     stop.install()
     result = sim.run(should_stop=lambda: stop.signum is not None, on_round=recorder)

@@ -34,7 +34,7 @@ def test_gif_size_frames_and_content(tmp_path):
 
 def test_final_frame_shows_the_robots_where_they_ended(tmp_path):
     png = tmp_path / "end.png"
-    _, r = _run(tmp_path, "--png", str(png), "--gif-size", "500")
+    _, r = _run(tmp_path, "--png", str(png), "--gif-size", "500", "--camera", "world")
     img = iio.imread(png)[..., :3].astype(int)
     scale = 500 / 100
     values = [x["value"] for x in r["robots"]]
@@ -72,3 +72,36 @@ def test_plot_from_result_files(tmp_path):
         img = iio.imread(tmp_path / "plots" / name)
         assert img.shape[0] > 100 and img[..., :3].std() > 5
     assert main(["plot", str(tmp_path / "nothing-here"), "--out", str(tmp_path / "p2")]) == 2
+
+
+def test_the_swarm_camera_frames_every_robot_and_zooms_in():
+    from render.frame import Painter
+    from sim import scenario as sc
+    from sim.loop import Simulation
+
+    sim = Simulation(sc.load("scenarios/paper-15.yaml").with_overrides(seed=4))
+    painter = Painter(sim, 400, camera="swarm", trails=5)
+    world_scale = 400 / sim.scenario.world.size[0]
+    scales = []
+    for r in range(200):
+        sim.step()
+        if r % 8:
+            continue
+        img = painter.draw().astype(int)
+        scales.append(painter.scale)
+        rad = sim.params.radius * painter.scale
+        values = list(sim.values.values())
+        for rid, p in sim.positions_by_id().items():
+            x, y = painter.to_px(*p)
+            # the whole disc is inside the picture, above the caption
+            assert rad - 1 <= x <= 400 - rad + 1 and rad - 1 <= y <= 400 - rad + 1, (r, rid)
+            want = np.array(value_colour(sim.values[rid], min(values), max(values)))
+            if rid in set(metrics_path(sim)):  # path robots are filled discs
+                assert np.abs(img[y, x] - want).max() <= 10, (r, rid)
+    assert max(scales) > 1.3 * world_scale  # it zoomed in on the swarm as it gathered
+
+
+def metrics_path(sim):
+    from sim import metrics
+
+    return metrics.main_path(sim.parents(), sim.keys())
