@@ -46,6 +46,8 @@ def status(sim, info) -> str:
         return "electing"
     if info.converged:
         return "converged"
+    if info.line_formed:
+        return "line formed"
     return "sorted" if info.sorted else "sorting"
 
 
@@ -54,7 +56,9 @@ class Painter:
     (``render/camera.py``: ``swarm`` follows the robots, ``world`` shows it all), with
     each robot's last ``trails`` frames drawn behind it."""
 
-    def __init__(self, sim, size: int = 480, camera: str = "swarm", trails: int = 0) -> None:
+    def __init__(
+        self, sim, size: int = 480, camera: str = "swarm", trails: int = 0, title: str = ""
+    ) -> None:
         if not pygame.font.get_init():
             pygame.font.init()
         self.sim = sim
@@ -67,6 +71,7 @@ class Painter:
         values = list(sim.values.values())
         self.lo, self.hi = min(values), max(values)
         self.trails = trails
+        self.title = title  # the caption starts with it (the method, in a comparison)
         self._trail: dict[int, deque] = {}
 
     @property
@@ -119,7 +124,7 @@ class Painter:
                 label = self.font.render(f"{sim.values[rid]:g}", True, TEXT)
                 surf.blit(label, (c[0] + r_px + 2, c[1] - r_px - 8))
         caption = (
-            f"round {sim.round}   {status(sim, info)}   "
+            f"{self.title + '   ' if self.title else ''}round {sim.round}   {status(sim, info)}   "
             f"contacts {sim.world.robot_robot + sim.world.robot_obstacle}"
         )
         y0 = self.size[1] - CAPTION_H

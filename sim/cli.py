@@ -71,7 +71,9 @@ def _parser() -> argparse.ArgumentParser:
         default="none,fgm",
         help="comma-separated: none, fgm, orca, point (no avoidance, solid: false)",
     )
-    sw.add_argument("--out", required=True, help="folder: runs/*.json and results.csv")
+    sw.add_argument(
+        "--out", required=True, help="folder: runs/*.json, results.csv and results.parquet"
+    )
     sw.add_argument("--workers", type=int, default=None)
     sw.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler")
     sw.add_argument(
@@ -80,6 +82,16 @@ def _parser() -> argparse.ArgumentParser:
     sw.add_argument(
         "--rule", help="sorting.rule: paper, slots or paper,slots (default: the file's)"
     )
+    cmp = sub.add_parser("compare", help="avoidance methods side by side, until the line forms")
+    cmp.add_argument("scenarios", nargs="+")
+    cmp.add_argument("--avoidance", default="none,fgm,orca", help="comma-separated methods")
+    cmp.add_argument("--seeds", default="0:10", help="A:B is seeds A..B-1")
+    cmp.add_argument("--out", required=True, help="folder: runs/*.json, results.csv/.parquet")
+    cmp.add_argument("--gif", help="a side-by-side GIF of the methods on the first seed")
+    cmp.add_argument("--gif-every", type=int, default=5, help="a frame every K rounds")
+    cmp.add_argument("--gif-size", type=int, default=320, help="width of one panel, pixels")
+    cmp.add_argument("--workers", type=int, default=None)
+    cmp.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler")
     pl = sub.add_parser("plot", help="rounds and contacts vs number of robots, from results")
     pl.add_argument("results", nargs="+", help="result JSON files or folders of them")
     pl.add_argument("--out", default="out/plots", help="folder for the PNG files")
@@ -244,6 +256,13 @@ def main(argv: Sequence[str] | None = None) -> int:
                 args.goal_pairs,
                 args.rule,
             )
+        if args.command == "compare":
+            from sim.compare import main as compare_main
+
+            return compare_main(
+                args.scenarios, args.avoidance, args.seeds, args.out, args.workers,
+                args.scheduler, args.gif, args.gif_every, args.gif_size,
+            )  # fmt: skip
         if args.command == "plot":
             from render.plots import plot
 

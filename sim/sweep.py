@@ -31,7 +31,7 @@ COLUMNS = [
     "rounds", "sorted_round", "robot_robot", "robot_obstacle", "min_clearance", "waits",
     "tree_breaks", "disconnections", "lower_bound_rounds", "tree_cycles", "error",
     "goal_pairs", "rule", "line_formed", "line_round", "line_error_max", "line_inversions",
-    "contact_steps", "feasible",
+    "contact_steps", "feasible", "travel_total",
 ]  # fmt: skip
 
 
@@ -104,7 +104,7 @@ def row_of(record: dict) -> dict:
         "line_formed": line.get("formed"), "line_round": line.get("round"),
         "line_error_max": line.get("error_max"), "line_inversions": line.get("inversions"),
         "contact_steps": r.get("contact_steps", {}).get("robot_robot"),
-        "feasible": r.get("feasible"),
+        "feasible": r.get("feasible"), "travel_total": r["travel"]["total"],
     }  # fmt: skip
 
 
@@ -148,12 +148,20 @@ def parse_goal_pairs(text: str | None) -> list[int | None]:
 
 
 class Store:
-    """The sweep's folder: one JSON per finished run, and the table built from them."""
+    """The sweep's folder: one JSON per finished run (the record), and tables built from
+    them: ``results.csv``, and ``results.parquet`` for pandas or polars.
+
+    The CSV is rebuilt from the run files when a sweep starts and when it ends, and a row
+    is appended as each run finishes: a sweep of N runs reads N files twice, not N² times.
+    A kill can leave a torn last line; the next start rebuilds the table from the runs.
+    """
 
     def __init__(self, out: str | Path) -> None:
         self.out = Path(out)
         self.runs = self.out / "runs"
         self.runs.mkdir(parents=True, exist_ok=True)
+        self.csv = self.out / "results.csv"
+        self.parquet = self.out / "results.parquet"
 
     def done(self) -> set[str]:
         return {p.stem for p in self.runs.glob("*.json")}
@@ -164,15 +172,36 @@ class Store:
     def records(self) -> list[dict]:
         return [json.loads(p.read_text()) for p in sorted(self.runs.glob("*.json"))]
 
-    def write_table(self) -> Path:
+    def rows(self) -> list[dict]:
+        return [row_of(rec) for rec in self.records()]
+
+    def append(self, record: dict) -> None:
+        """One finished run's row, in one write (a torn line is rebuilt on the next start)."""
+        buf = io.StringIO()
+        csv.DictWriter(buf, COLUMNS, lineterminator="\n").writerow(row_of(record))
+        with open(self.csv, "a", encoding="utf-8") as f:
+            f.write(buf.getvalue())
+
+    def write_table(self, parquet: bool = False) -> Path:
+        rows = self.rows()
         buf = io.StringIO()
         w = csv.DictWriter(buf, COLUMNS, lineterminator="\n")
         w.writeheader()
-        for rec in self.records():
-            w.writerow(row_of(rec))
-        path = self.out / "results.csv"
-        write_atomic(path, buf.getvalue())
-        return path
+        w.writerows(rows)
+        write_atomic(self.csv, buf.getvalue())
+        if parquet:
+            self.write_parquet(rows)
+        return self.csv
+
+    def write_parquet(self, rows: list[dict]) -> Path:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        table = pa.Table.from_pylist([{c: r.get(c) for c in COLUMNS} for r in rows])
+        tmp = self.parquet.with_suffix(".parquet.tmp")
+        pq.write_table(table, tmp)
+        tmp.replace(self.parquet)
+        return self.parquet
 
 
 @contextmanager
@@ -221,6 +250,7 @@ def _mode(avoidance: str) -> tuple[str, bool | None]:
 def run_jobs(jobs: list[Job], out: str | Path, pool: Executor, progress: bool = True) -> dict:
     """Run what is not recorded yet; record each run the moment it finishes."""
     store = Store(out)
+    store.write_table()  # rebuilt from the runs: the table of a killed sweep may be torn
     have = store.done()
     todo = [j for j in jobs if j.key not in have]
     counts = {"total": len(jobs), "skipped": len(jobs) - len(todo), "ok": 0, "failed": 0}
@@ -233,14 +263,14 @@ def run_jobs(jobs: list[Job], out: str | Path, pool: Executor, progress: bool = 
     for fut in as_completed(futures):
         rec = fut.result()
         store.save(rec)
-        store.write_table()
+        store.append(rec)
         counts[rec["status"] if rec["status"] == "ok" else "failed"] += 1
         if bar is not None:
             bar.update(1)
             bar.set_postfix(failed=counts["failed"])
     if bar is not None:
         bar.close()
-    store.write_table()
+    store.write_table(parquet=True)
     return counts
 
 

@@ -109,3 +109,19 @@ def test_sweep_prints_one_summary_line_per_scenario_and_mode(tmp_path):
         contacts = sum(int(r["robot_robot"]) for r in mine)
         assert line[1] == mode and line[2] == "2" and line[3] == f"{converged}/2"
         assert int(line[-5]) == contacts
+
+
+def test_the_parquet_table_holds_the_csv_rows_and_a_torn_csv_is_rebuilt(tmp_path):
+    import pyarrow.parquet as pq
+
+    with executor(2, None) as pool:
+        sweep([FAST], range(2), ["fgm"], tmp_path, pool, progress=False)
+    rows = _rows(tmp_path)
+    table = pq.read_table(tmp_path / "results.parquet").to_pylist()
+    assert [r["key"] for r in table] == [r["key"] for r in rows]
+    assert [str(r["line_round"]) for r in table] == [r["line_round"] for r in rows]
+    with open(tmp_path / "results.csv", "a") as f:
+        f.write("paper-15__s9__fgm,paper-1")  # what a kill mid-append leaves
+    with executor(1, None) as pool:
+        counts = sweep([FAST], range(2), ["fgm"], tmp_path, pool, progress=False)
+    assert counts["skipped"] == 2 and _rows(tmp_path) == rows
