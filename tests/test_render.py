@@ -105,3 +105,17 @@ def metrics_path(sim):
     from sim import metrics
 
     return metrics.main_path(sim.parents(), sim.keys())
+
+
+def test_plot_series_are_medians_and_quartiles_with_unfinished_runs_marked():
+    from render.plots import _series
+
+    def res(n, rounds, converged=True):
+        return {"n": n, "rounds": rounds, "converged": converged, "avoidance": "fgm"}
+
+    runs = [res(15, 10), res(15, 12), res(15, 14), res(15, 5000, converged=False), res(30, 40)]
+    (s,) = _series(runs, lambda r: r["rounds"]).values()
+    assert s.ns == [15, 30]
+    assert s.median == [13, 40]
+    assert 10 <= s.q1[0] <= s.median[0] <= s.q3[0] <= 5000  # within the data, never below 0
+    assert s.unfinished == [(15, 5000)]
