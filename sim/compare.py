@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import statistics
 from collections import defaultdict
+from collections.abc import Iterable
 from pathlib import Path
 
 from controllers.avoidance import FILTERS
@@ -30,7 +31,7 @@ def parse_methods(text: str) -> list[str]:
     return methods
 
 
-def jobs(files: list[str], seeds: range, methods: list[str]) -> list[Job]:
+def jobs(files: list[str], seeds: Iterable[int], methods: list[str]) -> list[Job]:
     return [Job(f, s, m, until="line") for f in files for m in methods for s in seeds]
 
 
