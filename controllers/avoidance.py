@@ -15,7 +15,8 @@ from collections.abc import Callable
 from controllers.fgm import FollowTheGap
 from controllers.filtered import AvoidanceFilter, Filtered
 from controllers.orca import Orca, OrcaParams
-from controllers.readings import Readings, RobotParams, Vec
+from controllers.params import RobotParams
+from controllers.readings import Readings, Vec
 
 __all__ = ["FILTERS", "AvoidanceFilter", "Filtered", "make_filter", "no_avoidance"]
 

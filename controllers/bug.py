@@ -14,7 +14,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from controllers.readings import Readings, RobotParams, Vec
+from controllers.params import RobotParams
+from controllers.readings import Readings, Vec
 
 BEHIND = 0.15  # an aim is behind a wall when the straight way to it passes this near one
 
@@ -73,10 +74,10 @@ class BoundaryFollower:
                 self.best, self.waited = dist, 0
             else:
                 self.waited += 1
-            near = wall is not None and wall[1] < self.keep + params.speed
+            near = wall is not None and wall[1] < self.keep + params.hardware.speed
             if not (near and self.waited >= self.patience and dist > 1.0):
                 return None
-            if not _ray_hits_wall(aim, readings, BEHIND, params.sense_range):
+            if not _ray_hits_wall(aim, readings, BEHIND, params.hardware.sense_range):
                 # the straight way crosses no wall (it may run beside one: a line along a
                 # wall): it is robots that hold me up
                 return None
@@ -86,7 +87,9 @@ class BoundaryFollower:
             self.side = 1.0 if along[0] * aim[0] + along[1] * aim[1] >= 0 else -1.0
             self.active, self.hit, self.rounds = True, dist, 0
         self.rounds += 1
-        clear = not _ray_hits_wall(aim, readings, params.radius + 0.3, params.sense_range)
+        clear = not _ray_hits_wall(
+            aim, readings, params.hardware.radius + 0.3, params.hardware.sense_range
+        )
         if (dist < self.hit - self.progress and clear) or self.rounds > self.longest:
             self.active, self.best, self.waited = False, dist, 0
             return None
@@ -102,11 +105,14 @@ class BoundaryFollower:
         sx, sy = tx + nx * push, ty + ny * push
         heading = math.atan2(sy, sx)
         # a wall ahead (an inner corner): turn away from the followed side until free
-        look = params.speed + self.keep
+        look = params.hardware.speed + self.keep
         for k in range(13):
             h = heading - self.side * math.radians(15 * k)
             ahead = (look * math.cos(h), look * math.sin(h))
             if not _ray_hits_wall(ahead, readings, 0.8 * self.keep, look):
                 heading = h
                 break
-        return (params.speed * math.cos(heading), params.speed * math.sin(heading))
+        return (
+            params.hardware.speed * math.cos(heading),
+            params.hardware.speed * math.sin(heading),
+        )

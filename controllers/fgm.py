@@ -13,7 +13,8 @@ import math
 from dataclasses import dataclass
 
 from controllers.filtered import Filtered
-from controllers.readings import Readings, RobotParams, Segment, Vec
+from controllers.params import RobotParams
+from controllers.readings import Readings, Segment, Vec
 
 _SAMPLE = 0.2  # spacing of points along a sensed boundary segment
 _EPS = 1e-9
@@ -31,10 +32,10 @@ class Obstacle:
 
 
 def sensed_obstacles(readings: Readings, params: RobotParams, margin: float) -> list[Obstacle]:
-    r = params.radius
+    r = params.hardware.radius
     out = [Obstacle(float(x), float(y), 2 * r + margin, True) for x, y in readings.discs]
     for seg in readings.walls:
-        out.extend(_segment_points(seg, params.sense_range, r + margin + _SAMPLE / 2))
+        out.extend(_segment_points(seg, params.hardware.sense_range, r + margin + _SAMPLE / 2))
     return out
 
 
@@ -162,7 +163,7 @@ class FollowTheGap:
             return Filtered(step)
         # 2-3. gaps within the field of view around the goal bearing
         half_fov = math.radians(self.fov_deg) / 2
-        reach = params.sense_range
+        reach = params.hardware.sense_range
         intervals = [
             iv
             for iv in blocked_intervals(obstacles, goal)

@@ -18,7 +18,8 @@ import numpy as np
 import pyrvo
 
 from controllers.filtered import Filtered
-from controllers.readings import Readings, RobotParams, Vec
+from controllers.params import RobotParams
+from controllers.readings import Readings, Vec
 
 
 @dataclass(frozen=True, slots=True)
@@ -60,10 +61,10 @@ class Orca:
 
     def __call__(self, step: Vec, readings: Readings, params: RobotParams) -> Filtered:
         discs = np.asarray(readings.discs, dtype=float).reshape(-1, 2)
-        vel = self.velocities(discs, params.speed)
+        vel = self.velocities(discs, params.hardware.speed)
         self._prev = discs
         o = self.o
-        radius = params.radius + o.padding
+        radius = params.hardware.radius + o.padding
         sim = pyrvo.RVOSimulator(
             1.0,
             o.neighbor_dist,
@@ -71,7 +72,7 @@ class Orca:
             o.time_horizon,
             o.time_horizon_obst,
             radius,
-            params.speed,
+            params.hardware.speed,
         )
         sim.add_agent((0.0, 0.0))
         sim.set_agent_velocity(0, self._last)
@@ -88,8 +89,8 @@ class Orca:
         v = sim.get_agent_velocity(0)
         vx, vy = float(v.x), float(v.y)
         n = math.hypot(vx, vy)
-        if n > params.speed:
-            vx, vy = vx / n * params.speed, vy / n * params.speed
+        if n > params.hardware.speed:
+            vx, vy = vx / n * params.hardware.speed, vy / n * params.hardware.speed
         want = math.hypot(*step)
         waited = want > 1e-3 and math.hypot(vx, vy) < 0.05 * want
         return Filtered((vx, vy), waited)

@@ -11,7 +11,8 @@ from controllers.avoidance import AvoidanceFilter, make_filter
 from controllers.bug import BoundaryFollower
 from controllers.connectivity import limit_step, pull_back
 from controllers.messages import NONE, Message
-from controllers.readings import Readings, RobotParams, Vec
+from controllers.params import RobotParams
+from controllers.readings import Readings, Vec
 from controllers.sorting import Decision, SortingController
 
 STUCK_ROUNDS = 3  # a robot this long without progress is jammed
@@ -47,7 +48,7 @@ class Robot:
         self.stuck = 0  # rounds in a row with a goal and (almost) no way toward it
         self.escaping = 0  # rounds left in escape mode
         # slots rule: behind a concave obstacle, follow its boundary (controllers/bug.py)
-        self.follower = BoundaryFollower() if params.rule == "slots" else None
+        self.follower = BoundaryFollower() if params.sorting.rule == "slots" else None
 
     def step(self, inbox: list[Message], readings: Readings) -> Command:
         d = self.brain.step(inbox, readings)
@@ -71,23 +72,23 @@ class Robot:
             slots
             and self.creep is not None
             and not self.follower.active
-            and to_aim < CREEP * p.radius
+            and to_aim < CREEP * p.hardware.radius
         ):
             c = self.creep(goal, readings, p)
             if math.hypot(*c.step) >= 1e-3:  # slow, but on the way: not stuck
                 f, creeping = c, True
-        step = limit_step(f.step, d.keep, p.safe_link, p.speed)
+        step = limit_step(f.step, d.keep, p.safe_link, p.hardware.speed)
         if step == (0.0, 0.0) and not self.brain.anchored:
-            back = pull_back(list(d.keep), p.safe_link, p.speed)
+            back = pull_back(list(d.keep), p.safe_link, p.hardware.speed)
             if back is not None:  # a stretched edge: step back toward it, avoiding as ever
                 f = self.avoid(back, readings, p)
-                step = limit_step(f.step, d.keep, p.safe_link, p.speed)
+                step = limit_step(f.step, d.keep, p.safe_link, p.hardware.speed)
         want = math.hypot(*goal)
         got = math.hypot(*step)
         held_by = _holder(f.step, step, d, p) if slots else NONE
         # within a disc of its aim, a robot is as good as there: escaping would only take
         # it away and back, over and over (slots rule; the paper's rule is unchanged)
-        near = slots and to_aim < 2 * p.radius
+        near = slots and to_aim < 2 * p.hardware.radius
         if want > 0.05 and got < 0.1 * want and not (near or creeping):
             self.stuck += 1
             if self.stuck >= STUCK_ROUNDS and self.escape is not None:
@@ -106,7 +107,7 @@ def _holder(wanted: Vec, got: Vec, d: Decision, p: RobotParams) -> int:
         return NONE
     worst, frac = NONE, 1.0
     for sn, q in zip(d.keep_ids, d.keep, strict=True):
-        f = math.hypot(*limit_step(wanted, (q,), p.safe_link, p.speed)) / w
+        f = math.hypot(*limit_step(wanted, (q,), p.safe_link, p.hardware.speed)) / w
         if f < frac - 1e-9:
             worst, frac = sn, f
     return worst if frac < 0.5 else NONE

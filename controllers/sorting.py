@@ -24,7 +24,8 @@ from controllers.messages import (
     Key,
     Message,
 )
-from controllers.readings import Readings, RobotParams, Vec
+from controllers.params import RobotParams
+from controllers.readings import Readings, Vec
 from controllers.slots import ZERO, beside_gap, slot, theta_from, turn
 
 GO_HOLD = 4  # rounds a robot holds still after its tree goes (covers a bus delay of 3)
@@ -63,6 +64,8 @@ class SortingController:
         self.sn = sn
         self.key: Key = (float(value), sn)
         self.p = params
+        self.hw = params.hardware  # the body and radio
+        self.opts = params.sorting  # the rule's own parameters
         self.rng = rng
         self.round = 0
         self.heard: dict[int, tuple[Message, int]] = {}
@@ -98,7 +101,7 @@ class SortingController:
         self._fresh_round = 0
         self._hold = 0  # after a restart, choose no parent before this round
         # slots rule: what I know of the path beyond my sensors, passed along it
-        self.slots = params.rule == "slots"
+        self.slots = self.opts.rule == "slots"
         self.theta: float | None = None  # turn from my frame into the root's
         self._theta_root: Key = self.key  # the root that theta refers to
         self._theta_sum = (0.0, 0.0)  # weighted sum of theta samples, as a vector
@@ -121,7 +124,7 @@ class SortingController:
         self._keep_ids: tuple[int, ...] = ()
         self._go_round: int | None = None  # the round I joined a tree that goes
         # experimental line-of-sight rule: on, and rounds an operation has been held up by it
-        self._sight = params.line_of_sight
+        self._sight = self.opts.line_of_sight
         self._sight_wait = 0
 
     # ------------------------------------------------------------------ round
@@ -160,7 +163,7 @@ class SortingController:
         seen = self._seen
         for sn, (x, y) in readings.neighbours.items():
             seen[sn] = (x, y, now)
-        horizon = now - self.p.neighbour_memory
+        horizon = now - self.opts.neighbour_memory
         self._seen = seen = {sn: v for sn, v in seen.items() if v[2] >= horizon}
         self.age = {sn: now - v[2] for sn, v in seen.items()}
         if len(seen) == len(readings.neighbours):
@@ -175,7 +178,7 @@ class SortingController:
         for m in inbox:
             self.heard[m.sn] = (m, self.round)
         if self.round % 4 == 0:  # forgetting need not be exact to the round
-            horizon = self.round - self.p.neighbour_timeout
+            horizon = self.round - self.opts.neighbour_timeout
             self.heard = {sn: mt for sn, mt in self.heard.items() if mt[1] >= horizon}
         newest = max((m.epoch for m, _ in self.heard.values()), default=self.epoch)
         if newest > self.epoch:
@@ -220,7 +223,7 @@ class SortingController:
         self.on_path, self.fparent = False, NONE
         self.request = self.accepted = None
         self.approach = NONE
-        self._sight, self._sight_wait = self.p.line_of_sight, 0
+        self._sight, self._sight_wait = self.opts.line_of_sight, 0
         self.seq = self._fresh_seq = 0
         self.stale = False
         self._fresh_round = self.round
@@ -247,7 +250,7 @@ class SortingController:
         if self.seq != self._fresh_seq:
             self._fresh_seq, self._fresh_round = self.seq, self.round
         silent = self.round - self._fresh_round
-        self.stale = silent > self.p.stale_rounds
+        self.stale = silent > self.opts.stale_rounds
         if not self.stale:
             return
         live = [
@@ -256,7 +259,7 @@ class SortingController:
             if m.go
             and not m.stale
             and m.root == self.root
-            and m.seq > self.seq + self.p.seq_margin
+            and m.seq > self.seq + self.opts.seq_margin
             and self.sn not in self._ancestors(m.parent)  # one that just joined me is below
         ]
         near = [
@@ -266,7 +269,7 @@ class SortingController:
             _, _, m = min(near)
             self._attach(m)
             self.switches += 1
-        elif silent > self.p.stale_rounds + self.p.neighbour_timeout:
+        elif silent > self.opts.stale_rounds + self.opts.neighbour_timeout:
             self._restart(self.epoch + 1)
 
     def _newest_seq(self, pm: Message) -> int:
@@ -295,7 +298,7 @@ class SortingController:
         self.go = True
         self.request = self.accepted = None
         self.approach = NONE
-        self._sight = self.p.line_of_sight
+        self._sight = self.opts.line_of_sight
         self.quiet_until = self.round + 2
 
     def _join(self, msgs: dict[int, Message], rd: Readings) -> bool:
@@ -324,7 +327,7 @@ class SortingController:
         if rel is None:
             return (0.0, 0.0)
         d = math.hypot(*rel)
-        return (rel[0] / d * self.p.speed, rel[1] / d * self.p.speed) if d > 1e-9 else (0.0, 0.0)
+        return (rel[0] / d * self.hw.speed, rel[1] / d * self.hw.speed) if d > 1e-9 else (0.0, 0.0)
 
     # --------------------------------------------------------------- election
     def _elect(self, msgs: dict[int, Message], rd: Readings) -> None:
@@ -361,7 +364,7 @@ class SortingController:
         self.complete = (
             agree
             and (self.theta is not None or not self.slots)  # slots: frames aligned first
-            and self.stable >= self.p.settle_rounds
+            and self.stable >= self.opts.settle_rounds
             and all(msgs[c].complete for c in self.children)
         )
         if self.parent == NONE and self.complete and msgs:
@@ -398,7 +401,7 @@ class SortingController:
     # ------------------------------------------------------------ slots rule
     def _fresh(self, sn: int) -> Message | None:
         got = self.heard.get(sn)
-        if got is None or got[1] < self.round - self.p.fresh_rounds:
+        if got is None or got[1] < self.round - self.opts.fresh_rounds:
             return None
         m = got[0]
         return m if m.epoch == self.epoch and m.root == self.root else None
@@ -429,7 +432,7 @@ class SortingController:
                 now = rd.neighbours.get(sn)
                 if before is None or now is None:
                     continue
-                still = not (self.go or m.go) or math.dist(before, now) < self.p.still
+                still = not (self.go or m.go) or math.dist(before, now) < self.opts.still
                 if not still:
                     continue
                 sample = theta_from(before, m.probe_at, m.theta)
@@ -514,13 +517,13 @@ class SortingController:
         # rounds, and within ``deadband`` of it I hold still, rather than jitter forever.
         est = self._goal_est
         p = self.p
-        if est is None or math.hypot(gx - est[0], gy - est[1]) > p.goal_jump:
+        if est is None or math.hypot(gx - est[0], gy - est[1]) > p.sorting.goal_jump:
             est = (gx, gy)
         else:
-            a = p.goal_smoothing
+            a = p.sorting.goal_smoothing
             est = (est[0] + a * (gx - est[0]), est[1] + a * (gy - est[1]))
         self._goal_est = est
-        if math.hypot(*est) < p.deadband:
+        if math.hypot(*est) < p.sorting.deadband:
             return ZERO
         return est
 
@@ -544,7 +547,7 @@ class SortingController:
         parent (lost messages can leave my subtree maximum stale)."""
         if self.on_path or self._off_path < 3:
             return False
-        if self.round - self._accepted_at <= self.p.jump_lock:
+        if self.round - self._accepted_at <= self.opts.jump_lock:
             return False  # an insertion I accepted may have made me a path robot already
         for m, _ in self.heard.values():
             if m.parent == self.sn and (m.on_path or m.sub_max == self.gmax):
@@ -602,18 +605,18 @@ class SortingController:
                     self.parent = req.target
                     self.switches += 1
                     switched = True
-                self._sight = self.p.line_of_sight
+                self._sight = self.opts.line_of_sight
                 self.quiet_until = self.round + 2
-            elif self.round - req.since > self.p.handshake_timeout:
+            elif self.round - req.since > self.opts.handshake_timeout:
                 self.request = None
-                self._sight = self.p.line_of_sight
+                self._sight = self.opts.line_of_sight
                 self.quiet_until = self.round + 1 + int(self.rng.integers(0, 4))
 
         acc = self.accepted
         if acc is not None:
             cm = msgs.get(acc.child)
             gone = cm is None or cm.request_to != self.sn or cm.request_id != acc.rid
-            if gone or self.round - acc.since > 4 * self.p.handshake_timeout:
+            if gone or self.round - acc.since > 4 * self.opts.handshake_timeout:
                 self.accepted = None
 
         if switched or self.request is not None or self.accepted is not None:
@@ -649,7 +652,7 @@ class SortingController:
             return False
         if not strict:
             return True
-        if math.hypot(*rel) + self.age.get(sn, 0) * self.p.speed > self.p.safe_link:
+        if math.hypot(*rel) + self.age.get(sn, 0) * self.hw.speed > self.p.safe_link:
             return False
         return not (sight and self._sight) or self._in_sight(sn, rel, rd)
 
@@ -657,11 +660,11 @@ class SortingController:
         """No path robot within sensing range, other than my parent and the partner, lies
         across the segment to the partner. Discs cannot straighten a path edge that crosses
         another stretch of the path: the robots of that stretch are in the way."""
-        wide = 2 * self.p.radius + self.p.clearance
+        wide = 2 * self.hw.radius + self.p.avoidance.clearance
         tx, ty = rel
         tt = tx * tx + ty * ty
         for other, (x, y) in rd.neighbours.items():
-            if other in (sn, self.parent) or x * x + y * y > self.p.sense_range**2:
+            if other in (sn, self.parent) or x * x + y * y > self.hw.sense_range**2:
                 continue
             heard = self.heard.get(other)
             if heard is None or not heard[0].on_path:
@@ -735,7 +738,7 @@ class SortingController:
             self._sight, self._sight_wait = True, 0
             return None
         self._sight_wait += 1
-        if self._sight_wait <= self.p.sight_patience:
+        if self._sight_wait <= self.opts.sight_patience:
             self._sight = True
             return None
         self._sight_wait = 0
@@ -784,7 +787,7 @@ class SortingController:
         if self.accepted is not None:
             tree.add(self.accepted.child)
         tree.discard(NONE)
-        speed = self.p.speed
+        speed = self.hw.speed
         self._keep_ids = ids = tuple(sn for sn in tree if sn in nb)
         keep = tuple((*nb[sn], self.age.get(sn, 0) * speed) for sn in ids)
         if self.slots and self.round - self._go_round < GO_HOLD:
@@ -816,14 +819,14 @@ class SortingController:
                 if fp is None:
                     return (0.0, 0.0), keep
                 gx, gy = (pp[0] + fp[0]) / 2, (pp[1] + fp[1]) / 2
-                if self.p.goal_pairs > 1:
+                if self.opts.goal_pairs > 1:
                     gx, gy = self._wide_goal(rd, (gx, gy))
         else:
             gx, gy = self._waiting_point(pp, nb) if self.slots else self._beside_parent(pp, nb)
         self.aim = (gx, gy)
         n = math.hypot(gx, gy)
-        if n > self.p.speed:
-            gx, gy = gx / n * self.p.speed, gy / n * self.p.speed
+        if n > self.hw.speed:
+            gx, gy = gx / n * self.hw.speed, gy / n * self.hw.speed
         return (gx, gy), keep
 
     def _wide_goal(self, rd: Readings, near: Vec) -> Vec:
@@ -850,7 +853,7 @@ class SortingController:
                 by_dist[m.dist] = nb[sn]
         sx, sy, n = near[0], near[1], 1
         me = self.dist
-        for k in range(2, self.p.goal_pairs + 1):
+        for k in range(2, self.opts.goal_pairs + 1):
             a, b = by_dist.get(me - k), by_dist.get(me + k)
             if a is None or b is None:
                 break
@@ -870,12 +873,12 @@ class SortingController:
         away.
         """
         d = math.hypot(*goal)
-        if d < self._lane_best - self.p.lane_progress:
+        if d < self._lane_best - self.opts.lane_progress:
             self._lane_best, self._lane_wait = d, 0
         else:
             self._lane_wait += 1
-        if self._lane_rounds == 0 and self._lane_wait >= self.p.lane_patience and d > 1.0:
-            self._lane_rounds, self._lane_side = self.p.lane_rounds, 0.0
+        if self._lane_rounds == 0 and self._lane_wait >= self.opts.lane_patience and d > 1.0:
+            self._lane_rounds, self._lane_side = self.opts.lane_rounds, 0.0
         if self._lane_rounds == 0 or self.to_min is None or self.to_max is None:
             return goal
         self._lane_rounds -= 1
@@ -897,7 +900,7 @@ class SortingController:
                 self._lane_side = self._freer_side((nx, ny), rd)
             else:
                 self._lane_side = 1.0 if across > 0 else -1.0
-        lane = self._lane_side * self.p.lane
+        lane = self._lane_side * self.opts.lane
         if abs(along) < 0.3:  # beside my slot: merge in
             self._lane_rounds = 0
             self._lane_best, self._lane_wait = d, 0
@@ -911,7 +914,7 @@ class SortingController:
     def _walled(self, n: Vec, across: float, rd: Readings) -> tuple[bool, bool]:
         """Whether a sensed boundary leaves no room for a lane on the + and - sides of
         the line (``n`` its normal, ``across`` my offset from it)."""
-        room = self.p.lane + self.p.radius + self.p.clearance + 0.3
+        room = self.opts.lane + self.hw.radius + self.p.avoidance.clearance + 0.3
         plus = minus = False
         for seg in rd.walls:
             (ax, ay), (bx, by) = seg.a, seg.b
@@ -938,7 +941,7 @@ class SortingController:
         succ = nb.get(pm.fparent) if pm.on_path and pm.fparent != NONE else None
         bracketed = pm.succ_key is not None and pm.key < self.key < pm.succ_key
         if succ is not None and bracketed:
-            return beside_gap(pp, succ, self.p.beside)
+            return beside_gap(pp, succ, self.opts.beside)
         th = self.theta
         if pm.on_path and th is not None:
             # Out of sight of the robots I must get near, I still know from my parent where
@@ -949,13 +952,13 @@ class SortingController:
             if bracketed and pm.to_max is not None and pm.length > pm.dist + 1:
                 tx, ty = turn(pm.to_max, -th)
                 f = 1.0 / (pm.length - 1 - pm.dist)
-                return beside_gap(pp, (pp[0] + tx * f, pp[1] + ty * f), self.p.beside)
+                return beside_gap(pp, (pp[0] + tx * f, pp[1] + ty * f), self.opts.beside)
             end = pm.to_min if self.key < pm.key else pm.to_max
             if not bracketed and end is not None and math.hypot(*end) > 1e-9:
                 # a few units past my parent along the path, toward that end: near the
                 # robots I must hear to jump on, and well within my parent's reach
                 ex, ey = turn(end, -th)
-                f = min(1.0, self.p.seek / math.hypot(ex, ey))
+                f = min(1.0, self.opts.seek / math.hypot(ex, ey))
                 return (pp[0] + ex * f, pp[1] + ey * f)
         return self._beside_parent(pp, nb)
 
@@ -972,10 +975,10 @@ class SortingController:
                 nx, ny = -ly / norm, lx / norm
                 if nx * -pp[0] + ny * -pp[1] < 0:  # stay on the side I am on
                     nx, ny = -nx, -ny
-                off = self.p.beside
+                off = self.opts.beside
                 return pp[0] + nx * off, pp[1] + ny * off
         d = math.hypot(*pp)
-        stop = 2 * self.p.radius + self.p.clearance + self.p.standoff_extra
+        stop = 2 * self.hw.radius + self.p.avoidance.clearance + self.opts.standoff_extra
         if d <= stop:
             return (0.0, 0.0)
         return pp[0] / d * (d - stop), pp[1] / d * (d - stop)

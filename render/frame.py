@@ -86,7 +86,7 @@ class Painter:
         sim = self.sim
         pos = sim.positions_by_id()
         if pos:
-            self.camera.follow(np.array(list(pos.values())), sim.params.radius)
+            self.camera.follow(np.array(list(pos.values())), sim.params.hardware.radius)
         surf = pygame.Surface(self.size)
         surf.fill(BACKGROUND)
         w, h = sim.scenario.world.size
@@ -108,7 +108,7 @@ class Painter:
                     pygame.draw.line(surf, FEEDBACK, a, b, 3)  # main path: both trees
                 else:
                     pygame.draw.line(surf, PRIMARY, a, b, 1)
-        r_px = max(2, round(sim.params.radius * self.scale))
+        r_px = max(2, round(sim.params.hardware.radius * self.scale))
         in_contact = sim.world.in_contact
         show_values = len(pos) <= 60 and r_px >= LABEL_MIN_PX
         for rid, p in pos.items():

@@ -1,4 +1,4 @@
-# paper-60 with the experimental line-of-sight rule (avoidance.line_of_sight, README):
+# paper-60 with the experimental line-of-sight rule (sorting.line_of_sight, README):
 # a robot takes a new parent only if no path robot it senses lies across the way.
 name: paper-60-sight
 seed: 0
@@ -12,4 +12,5 @@ robots:
   sense_range: 5.0
 avoidance:
   method: fgm
+sorting:
   line_of_sight: true

@@ -12,7 +12,8 @@ import numpy as np
 from controllers.avoidance import make_filter
 from controllers.messages import NONE
 from controllers.orca import OrcaParams
-from controllers.readings import RobotParams, Segment
+from controllers.params import AvoidanceParams, Hardware, RobotParams, SortingParams
+from controllers.readings import Segment
 from controllers.robot import Robot
 from sim import metrics, obstacles
 from sim.bus import Bus
@@ -43,14 +44,11 @@ class Simulation:
         layout = make_layout(s, place_rng, source)
         r = s.robots
         self.params = RobotParams(
-            radius=r.radius,
-            speed=r.speed,
-            comm_range=r.comm_range,
-            sense_range=r.sense_range,
-            clearance=s.avoidance.margin,
-            line_of_sight=s.avoidance.line_of_sight,
-            goal_pairs=s.sorting.goal_pairs,
-            rule=s.sorting.rule,
+            Hardware(r.radius, r.speed, r.comm_range, r.sense_range),
+            SortingParams(
+                line_of_sight=s.line_of_sight, goal_pairs=s.sorting.goal_pairs, rule=s.sorting.rule
+            ),
+            AvoidanceParams(clearance=s.avoidance.margin),
         )
         self.world = World(
             s.world.size,
@@ -152,7 +150,7 @@ class Simulation:
                 if spec.beside_rank is not None:
                     by_key = sorted(self.robots, key=lambda rid: (self.values[rid], rid))
                     near = self.positions_by_id()[by_key[spec.beside_rank]]
-                    gap = 2 * self.params.radius + 2 * self.scenario.avoidance.margin
+                    gap = 2 * self.params.hardware.radius + 2 * self.scenario.avoidance.margin
                     want = near + np.array([gap, 0.0])
                     at = self._free_spot(want)
                 else:
@@ -186,7 +184,9 @@ class Simulation:
         by_key = sorted(keys, key=keys.__getitem__)
         pos = self.positions_by_id()
         d = float(np.hypot(*(pos[by_key[0]] - pos[by_key[-1]])))
-        need = line_length_needed(len(keys), self.params.radius, self.scenario.avoidance.margin)
+        need = line_length_needed(
+            len(keys), self.params.hardware.radius, self.scenario.avoidance.margin
+        )
         if d < need - 1e-9:
             self.feasible = False
             self.warnings.append(
@@ -196,7 +196,7 @@ class Simulation:
 
     def _warn_if_split(self, what: str) -> None:
         """An event that cuts the communication graph leaves groups no algorithm can join."""
-        sizes = components(self.world.positions(), self.params.comm_range)
+        sizes = components(self.world.positions(), self.params.hardware.comm_range)
         if len(sizes) > 1:
             self.warnings.append(
                 f"round {self.round}: {what} splits the communication graph into "
@@ -206,7 +206,7 @@ class Simulation:
     def _free_spot(self, want: np.ndarray) -> np.ndarray:
         """The requested point, or the nearest one on rings around it where the new disc
         keeps the avoidance margin to every robot, obstacle and wall."""
-        s, r = self.scenario, self.params.radius
+        s, r = self.scenario, self.params.hardware.radius
         gap = 2 * r + s.avoidance.margin
         w, h = s.world.size
         pos = self.world.positions()
@@ -235,12 +235,12 @@ class Simulation:
         ids = list(w.ids)
         pos = w.positions()
         heads = w.headings()
-        reach = max(p.comm_range, p.sense_range)
+        reach = max(p.hardware.comm_range, p.hardware.sense_range)
         pairs = neighbour_pairs(pos, reach)
         if len(pairs):
             d = np.hypot(*(pos[pairs[:, 0]] - pos[pairs[:, 1]]).T)
-            comm_pairs = pairs[d <= p.comm_range]
-            close = pairs[d <= 2 * p.radius + 4 * p.speed]
+            comm_pairs = pairs[d <= p.hardware.comm_range]
+            close = pairs[d <= 2 * p.hardware.radius + 4 * p.hardware.speed]
         else:
             comm_pairs = close = pairs
         connected = metrics.connected(len(ids), comm_pairs)
@@ -254,8 +254,8 @@ class Simulation:
             pos,
             heads,
             pairs,
-            p.comm_range,
-            p.sense_range,
+            p.hardware.comm_range,
+            p.hardware.sense_range,
             self.scenario.sensing.noise,
             self._sense_rng,
             self._sense_walls(pos, heads),
@@ -295,7 +295,7 @@ class Simulation:
     def _sense_walls(self, pos: np.ndarray, heads: np.ndarray) -> list[list[Segment]]:
         """Boundary and obstacle edges within sense range, in each robot's own frame."""
         segs = self._segments
-        reach = self.params.sense_range
+        reach = self.params.hardware.sense_range
         near = obstacles.distance_to_segments(pos, segs) <= reach
         out: list[list[Segment]] = [[] for _ in range(len(pos))]
         for i in np.flatnonzero(near.any(axis=1)).tolist():
@@ -327,7 +327,7 @@ class Simulation:
         broken: set[int] = set()
         if edges:
             e = np.array(edges)
-            long = np.hypot(*(pos[e[:, 0]] - pos[e[:, 1]]).T) > self.params.comm_range
+            long = np.hypot(*(pos[e[:, 0]] - pos[e[:, 1]]).T) > self.params.hardware.comm_range
             broken = {ids[i] for i in e[long, 0].tolist()}
         self.tree_breaks += len(broken - self._broken)
         self._broken = broken

@@ -99,8 +99,8 @@ class Avoidance(_Strict):
     beta: float = Field(default=1.0, ge=0)
     fov_deg: float = Field(default=180.0, gt=0, le=360)
     margin: float = Field(default=0.1, ge=0)
-    # experimental: a robot takes a new parent only if no path robot it senses lies across
-    # the segment to it (see the README); off by default, which is the paper's algorithm
+    # the experimental line-of-sight rule's first home; it is a sorting rule, and
+    # sorting.line_of_sight, when given, overrides this (see Scenario.line_of_sight)
     line_of_sight: bool = False
     orca: OrcaSection = OrcaSection()
 
@@ -112,6 +112,10 @@ class Sorting(_Strict):
     # a path robot aims at the mean of the midpoints of its k-th path neighbours before and
     # after it, k = 1..goal_pairs, as far as both are heard; 1 is the paper's midpoint rule
     goal_pairs: int = Field(default=1, ge=1)
+    # experimental: a robot takes a new parent only if no path robot it senses lies across
+    # the segment to it (see the README); off by default, which is the paper's algorithm.
+    # None: as avoidance.line_of_sight says (where older files set it)
+    line_of_sight: bool | None = None
 
 
 class Bus(_Strict):
@@ -177,6 +181,13 @@ class Scenario(_Strict):
     stop: Stop = Stop()
     obstacles: tuple[Obstacle, ...] = ()
     events: tuple[Event, ...] = ()
+
+    @property
+    def line_of_sight(self) -> bool:
+        """The line-of-sight rule: ``sorting.line_of_sight``, or where it is not given,
+        ``avoidance.line_of_sight``."""
+        own = self.sorting.line_of_sight
+        return own if own is not None else self.avoidance.line_of_sight
 
     @property
     def n(self) -> int:

@@ -7,7 +7,8 @@ import math
 import numpy as np
 
 from controllers.messages import NONE, Message
-from controllers.readings import Readings, RobotParams
+from controllers.params import RobotParams
+from controllers.readings import Readings
 from controllers.sorting import SortingController
 
 
@@ -36,7 +37,7 @@ class HandSwarm:
         nb = {
             o: (p[0] - x, p[1] - y)
             for o, p in self.pos.items()
-            if o != sn and math.dist(p, (x, y)) <= self.params.comm_range
+            if o != sn and math.dist(p, (x, y)) <= self.params.hardware.comm_range
         }
         return Readings(nb)
 

@@ -7,11 +7,12 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from controllers.fgm import FollowTheGap, gap_centre
-from controllers.readings import Readings, RobotParams, Segment
+from controllers.params import RobotParams
+from controllers.readings import Readings, Segment
 
 P = RobotParams()
 FGM = FollowTheGap()
-R = 2 * P.radius + FGM.margin
+R = 2 * P.hardware.radius + FGM.margin
 
 coord = st.floats(-5, 5, allow_nan=False)
 discs = st.lists(st.tuples(coord, coord), max_size=8)
@@ -20,7 +21,7 @@ steps = st.tuples(st.floats(-1, 1, allow_nan=False), st.floats(-1, 1, allow_nan=
 
 def _readings(ds):
     arr = np.array(ds, dtype=float).reshape(-1, 2)
-    arr = arr[np.hypot(arr[:, 0], arr[:, 1]) <= P.sense_range]
+    arr = arr[np.hypot(arr[:, 0], arr[:, 1]) <= P.hardware.sense_range]
     return Readings({}, arr)
 
 
@@ -40,7 +41,7 @@ def _enters(step, ds):
 def test_step_never_enters_an_inflated_disc(ds, step):
     ds = [d for d in ds if math.hypot(*d) >= R]  # start outside every inflated disc
     out = FGM(step, _readings(ds), P).step
-    assert not _enters(out, [d for d in ds if math.hypot(*d) <= P.sense_range])
+    assert not _enters(out, [d for d in ds if math.hypot(*d) <= P.hardware.sense_range])
     assert math.hypot(*out) <= math.hypot(*step) + 1e-9
 
 
@@ -57,7 +58,7 @@ def _closest_approach(p0, v0, p1, v1) -> float:
 def test_two_robots_that_both_obey_never_touch(ds, step, other_step):
     # the reciprocal rule: each claims at most half of the free gap toward the other, so
     # two robots moving at the same time never come within R, at any moment of the round
-    ds = [d for d in ds if R <= math.hypot(*d) <= P.sense_range]
+    ds = [d for d in ds if R <= math.hypot(*d) <= P.hardware.sense_range]
     assume(ds)
     mine = np.array(FGM(step, _readings(ds), P).step)
     for d in ds:
@@ -126,4 +127,4 @@ def test_gap_centre_formula_is_the_chord_midpoint_bearing():
 def test_walls_are_avoided():
     wall = Segment((1.0, -5.0), (1.0, 5.0))  # a wall 1 unit ahead, across the goal
     f = FGM((1.0, 0.0), Readings({}, np.empty((0, 2)), (wall,)), P)
-    assert f.step[0] <= 1.0 - (P.radius + FGM.margin) + 1e-6
+    assert f.step[0] <= 1.0 - (P.hardware.radius + FGM.margin) + 1e-6

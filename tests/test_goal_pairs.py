@@ -10,7 +10,7 @@ import pytest
 from harness import HandSwarm
 from physical import sorted_on_line
 
-from controllers.readings import RobotParams
+from controllers.params import RobotParams
 from sim import scenario as sc
 from sim.loop import run
 
@@ -21,7 +21,7 @@ def _chain(points: list[tuple[float, float]], pairs: int) -> HandSwarm:
     """Robots with values 0, 1, 2, ... at ``points``, each the parent of the next."""
     robots = {i: (float(i), p) for i, p in enumerate(points)}
     parents = {i: i - 1 if i else -1 for i in robots}
-    sw = HandSwarm(robots, parents, RobotParams(goal_pairs=pairs))
+    sw = HandSwarm(robots, parents, RobotParams.of(goal_pairs=pairs))
     for _ in range(len(points) + 3):  # path flags and hop counts settle down the chain
         sw.step()
     return sw

@@ -5,7 +5,7 @@ import math
 import pytest
 from harness import NONE, HandSwarm
 
-from controllers.readings import RobotParams
+from controllers.params import RobotParams
 
 # path A(1) - P(8) - U(5) - M(9), with M lying on the segment from U to its grandparent A
 ROBOTS = {0: (1, (0.0, 0.0)), 1: (8, (2.0, 3.0)), 2: (5, (4.0, 0.0)), 3: (9, (2.0, 0.0))}
@@ -13,8 +13,8 @@ PARENTS = {0: NONE, 1: 0, 2: 1, 3: 2}
 
 
 def _crossing_switches(sight: bool) -> list[tuple[int, int]]:
-    sw = HandSwarm(ROBOTS, PARENTS, RobotParams(line_of_sight=sight))
-    wide = 2 * sw.params.radius + sw.params.clearance
+    sw = HandSwarm(ROBOTS, PARENTS, RobotParams.of(line_of_sight=sight))
+    wide = 2 * sw.params.hardware.radius + sw.params.avoidance.clearance
     out = []
     for _ in range(20):
         before = sw.parents()
@@ -55,6 +55,6 @@ def _round_of_switch(params: RobotParams) -> int | None:
 
 def test_a_held_up_operation_goes_ahead_after_the_patience():
     plain = _round_of_switch(RobotParams())
-    held = _round_of_switch(RobotParams(line_of_sight=True, sight_patience=20))
+    held = _round_of_switch(RobotParams.of(line_of_sight=True, sight_patience=20))
     assert plain is not None and held is not None
     assert held >= plain + 20

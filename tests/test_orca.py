@@ -8,7 +8,8 @@ import pytest
 
 from controllers.avoidance import make_filter
 from controllers.orca import Orca, OrcaParams
-from controllers.readings import Readings, RobotParams, Segment
+from controllers.params import RobotParams
+from controllers.readings import Readings, Segment
 from sim import scenario as sc
 from sim.errors import ScenarioError
 from sim.loop import run
@@ -30,14 +31,16 @@ def test_velocity_estimates_come_from_successive_readings():
     orca((0.0, 0.0), Readings({}, np.array([[3.0, 0.0]])), P)
     orca.commanded((0.5, 0.0))  # I moved half a unit toward it
     # it is now 2.0 away: it moved 0.5 toward me as well
-    v = orca.velocities(np.array([[2.0, 0.0]]), P.speed)
+    v = orca.velocities(np.array([[2.0, 0.0]]), P.hardware.speed)
     assert v[0] == pytest.approx((-0.5, 0.0))
     # a disc with no match within two steps is new: still
-    assert orca.velocities(np.array([[-4.0, 0.0]]), P.speed)[0] == pytest.approx((0.0, 0.0))
+    assert orca.velocities(np.array([[-4.0, 0.0]]), P.hardware.speed)[0] == pytest.approx(
+        (0.0, 0.0)
+    )
 
 
 def _sensing(rel: np.ndarray) -> Readings:
-    near = np.hypot(*rel) <= P.sense_range
+    near = np.hypot(*rel) <= P.hardware.sense_range
     return Readings({}, rel.reshape(1, 2) if near else np.empty((0, 2)))
 
 
@@ -54,7 +57,7 @@ def test_two_robots_head_on_pass_without_touching():
         for t in np.linspace(0, 1, 11):  # the straight moves within the round
             closest = min(closest, float(np.hypot(*(b + t * np.array(sb) - a - t * np.array(sa)))))
         a, b = a + sa, b + sb
-    assert closest >= 2 * P.radius
+    assert closest >= 2 * P.hardware.radius
     assert a[0] > 6.0 and b[0] < 0.0  # and both got past
 
 
@@ -62,7 +65,7 @@ def test_a_wall_ahead_is_not_crossed():
     orca = make_filter("orca")
     wall = Readings({}, walls=(Segment((1.0, -3.0), (1.0, 3.0)),))
     out = orca((1.0, 0.0), wall, P).step
-    assert out[0] <= 1.0 - P.radius + 1e-3
+    assert out[0] <= 1.0 - P.hardware.radius + 1e-3
 
 
 def test_each_robot_gets_its_own_filter():

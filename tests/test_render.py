@@ -89,7 +89,7 @@ def test_the_swarm_camera_frames_every_robot_and_zooms_in():
             continue
         img = painter.draw().astype(int)
         scales.append(painter.scale)
-        rad = sim.params.radius * painter.scale
+        rad = sim.params.hardware.radius * painter.scale
         values = list(sim.values.values())
         for rid, p in sim.positions_by_id().items():
             x, y = painter.to_px(*p)
