@@ -1,0 +1,10 @@
+"""Zhou et al.'s topological sorting, as it runs on one robot (SPEC §4), one file per phase.
+
+The controller is built from its own serial number, value and parameters, and is called
+with only its inbox and its own sensor readings. Everything else it knows, it was told.
+"""
+
+from controllers.sorting.controller import Decision, SortingController
+from controllers.sorting.motion import GO_HOLD, TUG_SLACK
+
+__all__ = ["GO_HOLD", "TUG_SLACK", "Decision", "SortingController"]

@@ -1,0 +1,225 @@
+"""Zhou et al.'s topological sorting, as it runs on one robot (SPEC §4): the robot's state,
+its round, and its message.
+
+The controller is built from its own serial number, value and parameters, and is called
+with only its inbox and its own sensor readings. Everything else it knows, it was told.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from controllers.connectivity import Kept
+from controllers.messages import NONE, Key, Message
+from controllers.params import RobotParams
+from controllers.readings import Readings, Vec
+from controllers.slots import ZERO, turn
+from controllers.sorting.election import Election
+from controllers.sorting.motion import Motion
+from controllers.sorting.operations import Operations, _Accepted, _Request
+from controllers.sorting.recovery import Recovery
+from controllers.sorting.trees import Trees
+
+
+@dataclass(frozen=True, slots=True)
+class Decision:
+    message: Message
+    goal_step: Vec  # where the sorting rule wants to go this round, own frame, <= speed
+    # tree neighbours (own frame, slack for a position last heard some rounds ago) that the
+    # step must stay in range of
+    keep: tuple[Kept, ...]
+    keep_ids: tuple[int, ...] = ()  # the serial number of each kept neighbour
+
+
+class SortingController(Election, Trees, Operations, Recovery, Motion):
+    """One robot's sort, one phase per mixin: election, trees, operations and handshake,
+    recovery, motion (one file each in this package)."""
+
+    def __init__(
+        self, sn: int, value: float, params: RobotParams, rng: np.random.Generator
+    ) -> None:
+        self.sn = sn
+        self.key: Key = (float(value), sn)
+        self.p = params
+        self.hw = params.hardware  # the body and radio
+        self.opts = params.sorting  # the rule's own parameters
+        self.rng = rng
+        self.round = 0
+        self.heard: dict[int, tuple[Message, int]] = {}
+        # where each comm neighbour was when last heard (own frame, moved with my own
+        # steps since) and that round: a lost message hides its sender for a round or two
+        self._seen: dict[int, tuple[float, float, int]] = {}
+        self.age: dict[int, int] = {}
+        # election / primary tree
+        self.root: Key = self.key
+        self.dist = 0
+        self.parent = NONE
+        self.stable = 0
+        self.complete = False
+        self.go = False
+        # feedback tree
+        self.children: list[int] = []
+        self.sub_max: Key = self.key
+        self.gmax: Key = self.key
+        self.on_path = False
+        self.fparent = NONE
+        # handshake
+        self.request: _Request | None = None
+        self.accepted: _Accepted | None = None
+        self.quiet_until = 0
+        self.switches = 0
+        self.approach = NONE  # wanted partner of an operation, out of reach: go nearer
+        # fault recovery
+        self.epoch = 0
+        self.seq = 0
+        self.stale = False
+        self.lagging = False  # a neighbour is still in an older epoch
+        self._fresh_seq = 0
+        self._fresh_round = 0
+        self._hold = 0  # after a restart, choose no parent before this round
+        # slots rule: what I know of the path beyond my sensors, passed along it
+        self.slots = self.opts.rule == "slots"
+        self.theta: float | None = None  # turn from my frame into the root's
+        self._theta_root: Key = self.key  # the root that theta refers to
+        self._theta_sum = (0.0, 0.0)  # weighted sum of theta samples, as a vector
+        self._last_nb: dict[int, Vec] = {}  # last round's readings: the time of a probe
+        self.probe_to = NONE
+        self.probe_at: Vec | None = None
+        self.succ_key: Key | None = None
+        self.to_min: Vec | None = None
+        self.to_max: Vec | None = None
+        self.length = 0
+        self._goal_est: Vec | None = None  # my slot, filtered over rounds (own frame)
+        self._lane_best = math.inf  # nearest I have come to my slot lately
+        self._lane_wait = 0  # rounds without getting nearer
+        self._lane_rounds = 0  # rounds left in the lane beside the line
+        self._lane_side = 0.0
+        self._off_path = 0  # rounds in a row off the main path
+        self._accepted_at = -100  # round I last accepted a request
+        self.held_by = NONE  # the tree neighbour whose edge cut my last step (tug)
+        self._tuggers: list[int] = []  # tree neighbours that told me I hold them back
+        self._keep_ids: tuple[int, ...] = ()
+        self._go_round: int | None = None  # the round I joined a tree that goes
+        # experimental line-of-sight rule: on, and rounds an operation has been held up by it
+        self._sight = self.opts.line_of_sight
+        self._sight_wait = 0
+
+    @property
+    def anchored(self) -> bool:
+        """The min and the max hold still once the tree is built (SPEC §4.3): a stretched
+        edge to them is for the other end to shrink."""
+        return self.go and (self.parent == NONE or self.key == self.gmax)
+
+    def moved(self, step: Vec, held_by: int = NONE) -> Message:
+        """My own commanded step this round, and the message that goes out after it.
+
+        Remembered neighbours shift the other way. My vectors to the ends are corrected by
+        the step too: a receiver adds them to where it senses me next round, after this
+        step, so the chain along the path is exact instead of one round behind per hop.
+        """
+        self.held_by = held_by if self.slots else NONE
+        sx, sy = step
+        if sx == 0.0 and sy == 0.0:
+            return self._message()
+        self._seen = {sn: (x - sx, y - sy, t) for sn, (x, y, t) in self._seen.items()}
+        if self._goal_est is not None:
+            self._goal_est = (self._goal_est[0] - sx, self._goal_est[1] - sy)
+        if self.slots and self.theta is not None:
+            wx, wy = turn(step, self.theta)
+            if self.to_min is not None:
+                self.to_min = (self.to_min[0] - wx, self.to_min[1] - wy)
+            if self.to_max is not None:
+                self.to_max = (self.to_max[0] - wx, self.to_max[1] - wy)
+        return self._message()
+
+    def _recall(self, readings: Readings) -> Readings:
+        """This round's comm neighbours, plus those heard within ``neighbour_memory`` rounds
+        at their last known place; ``age`` says how old each position is."""
+        now = self.round
+        seen = self._seen
+        for sn, (x, y) in readings.neighbours.items():
+            seen[sn] = (x, y, now)
+        horizon = now - self.opts.neighbour_memory
+        self._seen = seen = {sn: v for sn, v in seen.items() if v[2] >= horizon}
+        self.age = {sn: now - v[2] for sn, v in seen.items()}
+        if len(seen) == len(readings.neighbours):
+            return readings
+        nb = {sn: (v[0], v[1]) for sn, v in seen.items()}
+        return Readings(nb, readings.discs, readings.walls)
+
+    def step(self, inbox: list[Message], readings: Readings) -> Decision:
+        self.round += 1
+        self.aim = ZERO  # where I am heading this round, own frame, not cut to one step
+        readings = self._recall(readings)
+        for m in inbox:
+            self.heard[m.sn] = (m, self.round)
+        if self.round % 4 == 0:  # forgetting need not be exact to the round
+            horizon = self.round - self.opts.neighbour_timeout
+            self.heard = {sn: mt for sn, mt in self.heard.items() if mt[1] >= horizon}
+        newest = max((m.epoch for m, _ in self.heard.values()), default=self.epoch)
+        if newest > self.epoch:
+            self._restart(newest)
+        msgs = {sn: m for sn, (m, _) in self.heard.items() if m.epoch == self.epoch}
+        self.lagging = len(msgs) < len(self.heard)
+
+        if self.slots:
+            self._align(msgs, readings)
+            now = self.round
+            self._tuggers = [
+                sn
+                for sn, (m, t) in self.heard.items()
+                if m.tug == self.sn and t >= now - 1 and m.epoch == self.epoch
+            ]
+        if not self.go:
+            self._elect(msgs, readings)
+        if self.go:
+            self._feedback(msgs)
+            self._freshness(msgs, readings)
+        if self.go and self._go_round is None:
+            self._go_round = self.round
+        if self.go:
+            self._handshake(msgs, readings)
+            self._feedback(msgs)
+            if self.slots:
+                self._chain(msgs, readings)
+            goal, keep = self._motion(readings)
+        else:
+            goal, keep, self._keep_ids = self._toward(self.approach, readings), (), ()
+        return Decision(self._message(), goal, keep, self._keep_ids)
+
+    def _message(self) -> Message:
+        req, acc = self.request, self.accepted
+        return Message(
+            sn=self.sn,
+            key=self.key,
+            root=self.root,
+            dist=self.dist,
+            parent=self.parent,
+            complete=self.complete,
+            go=self.go,
+            sub_max=self.sub_max,
+            gmax=self.gmax,
+            on_path=self.on_path,
+            fparent=self.fparent,
+            requesting=req is not None,
+            request_to=req.target if req else NONE,
+            request_op=req.op if req else 0,
+            request_id=req.rid if req else 0,
+            accept_to=acc.child if acc else NONE,
+            accept_id=acc.rid if acc else 0,
+            epoch=self.epoch,
+            seq=self.seq,
+            stale=self.stale,
+            succ_key=self.succ_key if self.slots else None,
+            # theta refers to the root it was learnt for; the election may just have moved on
+            theta=self.theta if self.slots and self._theta_root == self.root else None,
+            probe_to=self.probe_to if self._theta_root == self.root else NONE,
+            probe_at=self.probe_at if self._theta_root == self.root else None,
+            to_min=self.to_min if self.slots else None,
+            to_max=self.to_max if self.slots else None,
+            length=self.length if self.slots else 0,
+            tug=self.held_by,
+        )

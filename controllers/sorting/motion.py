@@ -1,0 +1,254 @@
+"""Where a robot goes each round (SPEC §4.3): a path robot to the midpoint of its path
+neighbours (the paper's rule) or to its slot on the min-max segment (``slots``), a branch
+robot beside the place it will be inserted, a held-back robot's tree neighbour toward it;
+and the tree edges its step must keep."""
+
+from __future__ import annotations
+
+import math
+
+from controllers.messages import NONE
+from controllers.readings import Readings, Vec
+from controllers.slots import ZERO, beside_gap, slot, turn
+
+GO_HOLD = 4  # rounds a robot holds still after its tree goes (covers a bus delay of 3)
+TUG_SLACK = 3.0  # a tugged robot gives its tugger this much room inside the safe link
+
+
+class Motion:
+    """Mixed into ``SortingController`` (``controller.py``), whose state it reads and writes."""
+
+    def _motion(self, rd: Readings) -> tuple[Vec, tuple[Vec, ...]]:
+        nb = rd.neighbours
+        tree = {self.parent, *self.children}
+        if self.request is not None:
+            tree.add(self.request.target)
+        if self.accepted is not None:
+            tree.add(self.accepted.child)
+        tree.discard(NONE)
+        speed = self.hw.speed
+        self._keep_ids = ids = tuple(sn for sn in tree if sn in nb)
+        keep = tuple((*nb[sn], self.age.get(sn, 0) * speed) for sn in ids)
+        if self.slots and self.round - self._go_round < GO_HOLD:
+            # a robot that chose me as parent while my go was on its way to it is my child
+            # before its message says so, over a slow bus: hold still until I hear it
+            return (0.0, 0.0), keep
+        tuggers = [sn for sn in self._tuggers if sn in ids]
+        end = self.parent == NONE or self.key == self.gmax
+        if end and not tuggers:
+            return (0.0, 0.0), keep  # the min and the max hold still
+        pp = nb.get(self.parent)
+        if pp is None and not end:
+            return (0.0, 0.0), keep
+        target = self.approach
+        if tuggers:  # a tree neighbour is held back by our edge: go its way (even an end)
+            tx, ty = nb[max(tuggers, key=lambda sn: math.hypot(*nb[sn]))]
+            d = math.hypot(tx, ty)
+            near = self.p.safe_link - TUG_SLACK
+            f = max(0.0, d - near) / d if d > 1e-9 else 0.0
+            gx, gy = tx * f, ty * f
+        elif target != NONE and target in nb:
+            gx, gy = self._toward(target, rd)
+        elif self.on_path:
+            goal = self._slot_goal() if self.slots else None
+            if goal is not None:
+                gx, gy = self._by_lane(goal, rd)
+            else:
+                fp = nb.get(self.fparent)
+                if fp is None:
+                    return (0.0, 0.0), keep
+                gx, gy = (pp[0] + fp[0]) / 2, (pp[1] + fp[1]) / 2
+                if self.opts.goal_pairs > 1:
+                    gx, gy = self._wide_goal(rd, (gx, gy))
+        else:
+            gx, gy = self._waiting_point(pp, nb) if self.slots else self._beside_parent(pp, nb)
+        self.aim = (gx, gy)
+        n = math.hypot(gx, gy)
+        if n > self.hw.speed:
+            gx, gy = gx / n * self.hw.speed, gy / n * self.hw.speed
+        return (gx, gy), keep
+
+    def _wide_goal(self, rd: Readings, near: Vec) -> Vec:
+        """Mean of the midpoints of the path robots k hops before and after me, for every
+        k up to ``goal_pairs`` at which both are heard (``near`` is k = 1).
+
+        Where a fold or a corner puts the nearest midpoint inside my neighbours' discs, the
+        wider midpoints still lie in the free side of the bend; on a straight, evenly
+        spaced line all of them are where I am, so the settled line is the paper's.
+        A path robot's hop count to the root is its place on the path.
+        """
+        nb = rd.neighbours
+        fresh = self.round - 2
+        by_dist: dict[int, Vec] = {}
+        for sn, (m, t) in self.heard.items():
+            if (
+                t >= fresh
+                and sn in nb
+                and m.on_path
+                and m.go
+                and m.epoch == self.epoch
+                and m.root == self.root
+            ):
+                by_dist[m.dist] = nb[sn]
+        sx, sy, n = near[0], near[1], 1
+        me = self.dist
+        for k in range(2, self.opts.goal_pairs + 1):
+            a, b = by_dist.get(me - k), by_dist.get(me + k)
+            if a is None or b is None:
+                break
+            sx += (a[0] + b[0]) / 2
+            sy += (a[1] + b[1]) / 2
+            n += 1
+        return sx / n, sy / n
+
+    def _by_lane(self, goal: Vec, rd: Readings) -> Vec:
+        """Slots rule: the way to my slot, through a lane beside the line when the straight
+        way makes no progress.
+
+        On a line a disc cannot pass its neighbour: a robot that ends up on the wrong side
+        of one, or behind a row of them, makes no progress however it turns. Then it steps
+        out to a lane ``lane`` off the line (the freer side), travels along it to beside
+        its slot, and merges in from the side, where its neighbours are a whole spacing
+        away.
+        """
+        d = math.hypot(*goal)
+        if d < self._lane_best - self.opts.lane_progress:
+            self._lane_best, self._lane_wait = d, 0
+        else:
+            self._lane_wait += 1
+        if self._lane_rounds == 0 and self._lane_wait >= self.opts.lane_patience and d > 1.0:
+            self._lane_rounds, self._lane_side = self.opts.lane_rounds, 0.0
+        if self._lane_rounds == 0 or self.to_min is None or self.to_max is None:
+            return goal
+        self._lane_rounds -= 1
+        ax, ay = turn(
+            (self.to_max[0] - self.to_min[0], self.to_max[1] - self.to_min[1]), -self.theta
+        )
+        norm = math.hypot(ax, ay)
+        if norm < 1e-9:
+            return goal
+        ax, ay = ax / norm, ay / norm
+        nx, ny = -ay, ax
+        mx, my = -goal[0], -goal[1]  # me, relative to my slot
+        along, across = mx * ax + my * ay, mx * nx + my * ny
+        if self._lane_side == 0.0:
+            plus, minus = self._walled((nx, ny), across, rd)
+            if plus != minus:  # a lane against a wall would be no lane at all
+                self._lane_side = -1.0 if plus else 1.0
+            elif abs(across) < 0.5:
+                self._lane_side = self._freer_side((nx, ny), rd)
+            else:
+                self._lane_side = 1.0 if across > 0 else -1.0
+        lane = self._lane_side * self.opts.lane
+        if abs(along) < 0.3:  # beside my slot: merge in
+            self._lane_rounds = 0
+            self._lane_best, self._lane_wait = d, 0
+            return goal
+        # out into the lane first, blending into travel along it: the farther from the
+        # lane, the less of the step goes along (no switching back and forth)
+        off = lane - across
+        w = max(0.0, min(1.0, 1.0 - abs(off) / 1.2))
+        return (-ax * along * w + nx * off, -ay * along * w + ny * off)
+
+    def _walled(self, n: Vec, across: float, rd: Readings) -> tuple[bool, bool]:
+        """Whether a sensed boundary leaves no room for a lane on the + and - sides of
+        the line (``n`` its normal, ``across`` my offset from it)."""
+        room = self.opts.lane + self.hw.radius + self.p.avoidance.clearance + 0.3
+        plus = minus = False
+        for seg in rd.walls:
+            (ax, ay), (bx, by) = seg.a, seg.b
+            for t in (0.0, 0.25, 0.5, 0.75, 1.0):
+                c = across + (ax + (bx - ax) * t) * n[0] + (ay + (by - ay) * t) * n[1]
+                plus = plus or 0 < c < room
+                minus = minus or -room < c <= 0
+        return plus, minus
+
+    def _freer_side(self, n: Vec, rd: Readings) -> float:
+        """+1 or -1 along ``n``: the side with fewer sensed discs and boundary points."""
+        score = 0.0
+        for x, y in rd.discs:
+            score += 1.0 if x * n[0] + y * n[1] > 0 else -1.0
+        for seg in rd.walls:
+            for x, y in (seg.a, seg.b):
+                score += 2.0 if x * n[0] + y * n[1] > 0 else -2.0
+        return -1.0 if score > 0 else 1.0
+
+    def _waiting_point(self, pp: Vec, nb: dict[int, Vec]) -> Vec:
+        """Slots rule: a branch robot between its parent and the parent's successor in key
+        order waits beside the middle of that edge, where it will be inserted."""
+        pm = self.heard[self.parent][0]
+        succ = nb.get(pm.fparent) if pm.on_path and pm.fparent != NONE else None
+        bracketed = pm.succ_key is not None and pm.key < self.key < pm.succ_key
+        if succ is not None and bracketed:
+            return beside_gap(pp, succ, self.opts.beside)
+        th = self.theta
+        if pm.on_path and th is not None:
+            # Out of sight of the robots I must get near, I still know from my parent where
+            # the path runs: its successor is a spacing toward the max, and robots below
+            # (above) my key lie toward the min (max). Without this, a robot that hears no
+            # path robot to jump to, and is out of the reach of the one that would insert
+            # it, waits beside its parent for ever.
+            if bracketed and pm.to_max is not None and pm.length > pm.dist + 1:
+                tx, ty = turn(pm.to_max, -th)
+                f = 1.0 / (pm.length - 1 - pm.dist)
+                return beside_gap(pp, (pp[0] + tx * f, pp[1] + ty * f), self.opts.beside)
+            end = pm.to_min if self.key < pm.key else pm.to_max
+            if not bracketed and end is not None and math.hypot(*end) > 1e-9:
+                # a few units past my parent along the path, toward that end: near the
+                # robots I must hear to jump on, and well within my parent's reach
+                ex, ey = turn(end, -th)
+                f = min(1.0, self.opts.seek / math.hypot(ex, ey))
+                return (pp[0] + ex * f, pp[1] + ey * f)
+        return self._beside_parent(pp, nb)
+
+    def _beside_parent(self, pp: Vec, nb: dict[int, Vec]) -> Vec:
+        """A branch robot waits beside its parent, off the local line of the path, so that
+        path robots do not have to pass it; without that line, short of the parent."""
+        pm = self.heard[self.parent][0]
+        ends = [nb.get(pm.parent), nb.get(pm.fparent)] if pm.on_path else []
+        if len(ends) == 2 and ends[0] is not None and ends[1] is not None:
+            (ax, ay), (bx, by) = ends
+            lx, ly = bx - ax, by - ay
+            norm = math.hypot(lx, ly)
+            if norm > 1e-9:
+                nx, ny = -ly / norm, lx / norm
+                if nx * -pp[0] + ny * -pp[1] < 0:  # stay on the side I am on
+                    nx, ny = -nx, -ny
+                off = self.opts.beside
+                return pp[0] + nx * off, pp[1] + ny * off
+        d = math.hypot(*pp)
+        stop = 2 * self.hw.radius + self.p.avoidance.clearance + self.opts.standoff_extra
+        if d <= stop:
+            return (0.0, 0.0)
+        return pp[0] / d * (d - stop), pp[1] / d * (d - stop)
+
+    def _slot_goal(self) -> Vec | None:
+        """My slot on the min-max segment, if I know my rank, the length and both ends."""
+        n, k = self.length, self.dist
+        if self.to_min is None or self.to_max is None or self.theta is None:
+            return None
+        if n < 3 or not 0 < k < n - 1:
+            return None
+        gx, gy = turn(slot(self.to_min, self.to_max, k, n), -self.theta)
+        # A slot does not move once the path is sorted, but its estimate carries the
+        # sensing noise of the hops it was chained over: a change of more than
+        # ``goal_jump`` is news and is taken at once; a smaller one is averaged over
+        # rounds, and within ``deadband`` of it I hold still, rather than jitter forever.
+        est = self._goal_est
+        p = self.p
+        if est is None or math.hypot(gx - est[0], gy - est[1]) > p.sorting.goal_jump:
+            est = (gx, gy)
+        else:
+            a = p.sorting.goal_smoothing
+            est = (est[0] + a * (gx - est[0]), est[1] + a * (gy - est[1]))
+        self._goal_est = est
+        if math.hypot(*est) < p.sorting.deadband:
+            return ZERO
+        return est
+
+    def _toward(self, sn: int, rd: Readings) -> Vec:
+        rel = rd.neighbours.get(sn) if sn != NONE else None
+        if rel is None:
+            return (0.0, 0.0)
+        d = math.hypot(*rel)
+        return (rel[0] / d * self.hw.speed, rel[1] / d * self.hw.speed) if d > 1e-9 else (0.0, 0.0)

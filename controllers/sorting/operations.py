@@ -1,0 +1,276 @@
+"""Insertion, deletion, navigation and the ``slots`` rule's jumps (SPEC §4.2), each agreed
+in a two-message handshake: a robot asks the partner of an operation, the partner accepts,
+and only then does the asker change its parent."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from controllers.messages import (
+    ANCESTOR_OPS,
+    DELETE,
+    INSERT,
+    JUMP,
+    NAV_MAX,
+    NAV_MIN,
+    NONE,
+    SIBLING_OPS,
+    Message,
+)
+from controllers.readings import Readings, Vec
+
+
+@dataclass(slots=True)
+class _Request:
+    target: int
+    op: int
+    rid: int
+    since: int
+
+
+@dataclass(slots=True)
+class _Accepted:
+    child: int
+    rid: int
+    since: int
+
+
+class Operations:
+    """Mixed into ``SortingController`` (``controller.py``), whose state it reads and writes."""
+
+    def _handshake(self, msgs: dict[int, Message], rd: Readings) -> None:
+        switched = False
+        req = self.request
+        if req is not None:
+            tm = msgs.get(req.target)
+            if tm is not None and tm.accept_to == self.sn and tm.accept_id == req.rid:
+                self.request = None
+                # never under a robot that, by its own fresh message, is below me
+                safe = self.sn not in self._ancestors(tm.parent)
+                if safe and self._valid(req.op, req.target, msgs, rd):  # with sight as asked
+                    self.parent = req.target
+                    self.switches += 1
+                    switched = True
+                self._sight = self.opts.line_of_sight
+                self.quiet_until = self.round + 2
+            elif self.round - req.since > self.opts.handshake_timeout:
+                self.request = None
+                self._sight = self.opts.line_of_sight
+                self.quiet_until = self.round + 1 + int(self.rng.integers(0, 4))
+
+        acc = self.accepted
+        if acc is not None:
+            cm = msgs.get(acc.child)
+            gone = cm is None or cm.request_to != self.sn or cm.request_id != acc.rid
+            if gone or self.round - acc.since > 4 * self.opts.handshake_timeout:
+                self.accepted = None
+
+        if switched or self.request is not None or self.accepted is not None:
+            return
+        if self.slots and self.on_path and self.round >= self.quiet_until:
+            # repairs of the path itself come before serving branch robots: a path robot
+            # kept busy accepting requests never fixes the inversion they all depend on
+            own = self._candidates(msgs, rd)
+            if any(op == DELETE for op, _ in own):
+                choice = self._choose(msgs, rd)
+                if choice is not None:
+                    self.request = _Request(choice[1], choice[0], self.round, self.round)
+                    return
+        for sn in sorted(msgs):
+            m = msgs[sn]
+            if m.request_to == self.sn and self._can_accept(m, msgs, rd):
+                self.accepted = _Accepted(sn, m.request_id, self.round)
+                self._accepted_at = self.round
+                return
+        self.approach = NONE
+        if self.round < self.quiet_until or self.parent == NONE:
+            return
+        choice = self._choose(msgs, rd)
+        if choice is not None:
+            op, target = choice
+            self.request = _Request(target, op, self.round, self.round)
+
+    def _in_reach(self, sn: int, rd: Readings, strict: bool = True, sight: bool = False) -> bool:
+        """Close enough to switch to (``strict``), or merely a comm neighbour; with
+        ``sight`` and the line-of-sight rule on, also in plain view."""
+        rel = rd.neighbours.get(sn)
+        if rel is None:
+            return False
+        if not strict:
+            return True
+        if math.hypot(*rel) + self.age.get(sn, 0) * self.hw.speed > self.p.safe_link:
+            return False
+        return not (sight and self._sight) or self._in_sight(sn, rel, rd)
+
+    def _in_sight(self, sn: int, rel: Vec, rd: Readings) -> bool:
+        """No path robot within sensing range, other than my parent and the partner, lies
+        across the segment to the partner. Discs cannot straighten a path edge that crosses
+        another stretch of the path: the robots of that stretch are in the way."""
+        wide = 2 * self.hw.radius + self.p.avoidance.clearance
+        tx, ty = rel
+        tt = tx * tx + ty * ty
+        for other, (x, y) in rd.neighbours.items():
+            if other in (sn, self.parent) or x * x + y * y > self.hw.sense_range**2:
+                continue
+            heard = self.heard.get(other)
+            if heard is None or not heard[0].on_path:
+                continue
+            t = max(0.0, min(1.0, (x * tx + y * ty) / tt)) if tt > 0 else 0.0
+            if math.hypot(x - t * tx, y - t * ty) < wide:
+                return False
+        return True
+
+    def _peer(self, sn: int, msgs: dict[int, Message]) -> Message | None:
+        m = msgs.get(sn)
+        return m if m is not None and m.go and m.root == self.root else None
+
+    def _candidates(
+        self, msgs: dict[int, Message], rd: Readings, strict: bool = True
+    ) -> list[tuple[int, int]]:
+        """Operations whose conditions hold now, in order of preference, as (op, target)."""
+        pm = self._peer(self.parent, msgs)
+        out: list[tuple[int, int]] = []
+        if self.slots and strict:
+            target = self._jump(msgs, rd, pm)
+            if target is not None:
+                out.append((JUMP, target))
+        if pm is None or not pm.on_path:
+            return out
+        gm = self._peer(pm.parent, msgs) if pm.parent != NONE else None
+        grand_ok = gm is not None and gm.on_path and self._in_reach(gm.sn, rd, strict, True)
+        siblings = [
+            m
+            for sn, m in msgs.items()
+            if sn != self.sn and m.parent == self.parent and m.go and m.root == self.root
+        ]
+        if self.on_path:
+            if grand_ok and (gm.key > pm.key or pm.key > self.key):
+                out.append((DELETE, gm.sn))
+            ins = [s for s in siblings if not s.on_path and pm.key < s.key < self.key]
+            for s in sorted(ins, key=lambda m: m.key, reverse=True):
+                if self._in_reach(s.sn, rd, strict, True):
+                    out.append((INSERT, s.sn))
+        else:
+            if grand_ok and self.key < pm.key:
+                out.append((NAV_MIN, gm.sn))
+            if self.key > pm.key:
+                for s in siblings:
+                    if s.on_path and self.key > s.key and self._in_reach(s.sn, rd, strict, True):
+                        out.append((NAV_MAX, s.sn))
+        return out
+
+    def _choose(self, msgs: dict[int, Message], rd: Readings) -> tuple[int, int] | None:
+        for op, target in self._candidates(msgs, rd):
+            tm = msgs.get(target)
+            if tm is not None and not tm.requesting:
+                return op, target
+        if self._sight:
+            blocked = self._blocked(msgs, rd)
+            if blocked is not None:
+                return blocked
+        # The paper assumes partners are neighbours; on a sparse path two hops can exceed
+        # the range. Then walk toward the partner instead of the geometric goal.
+        wanted = self._candidates(msgs, rd, strict=False)
+        if wanted:
+            self.approach = wanted[0][1]
+        return None
+
+    def _blocked(self, msgs: dict[int, Message], rd: Readings) -> tuple[int, int] | None:
+        """An operation held up only by the line-of-sight rule goes ahead after
+        ``sight_patience`` rounds: the rule may delay sorting, never stop it."""
+        self._sight = False
+        held = [(op, t) for op, t in self._candidates(msgs, rd) if not msgs[t].requesting]
+        if not held:
+            self._sight, self._sight_wait = True, 0
+            return None
+        self._sight_wait += 1
+        if self._sight_wait <= self.opts.sight_patience:
+            self._sight = True
+            return None
+        self._sight_wait = 0
+        return held[0]  # sight stays off until this request is over
+
+    def _valid(self, op: int, target: int, msgs: dict[int, Message], rd: Readings) -> bool:
+        if op == JUMP:  # still off the path, and the target still a path robot below me
+            m = self._fresh(target)
+            return (
+                self._may_jump()
+                and m is not None
+                and m.on_path
+                and m.key < self.key
+                and self._in_reach(target, rd)
+                and self.sn not in self._ancestors(m.parent)
+            )
+        return (op, target) in self._candidates(msgs, rd)
+
+    def _can_accept(self, m: Message, msgs: dict[int, Message], rd: Readings) -> bool:
+        if not (m.go and m.root == self.root) or m.sn == self.parent:
+            return False
+        if not self._in_reach(m.sn, rd):
+            return False
+        if m.request_op in SIBLING_OPS:
+            return self.parent != NONE and m.parent == self.parent
+        if m.request_op == JUMP:  # I am on the path, the requester is not and is above me
+            return (
+                self.on_path
+                and not m.on_path
+                and m.sub_max < self.gmax
+                and self.key < m.key
+                and m.sn not in (self.parent, self.fparent)
+                and m.sn not in self._ancestors(self.parent)  # not, as I can tell, above me
+            )
+        if m.request_op in ANCESTOR_OPS:
+            pm = msgs.get(m.parent)
+            return pm is not None and pm.parent == self.sn and not pm.requesting
+        return False
+
+    def _may_jump(self) -> bool:
+        """Off the path by every sign I have: my convergecast says so, has said so for a
+        few rounds, I accepted no one lately, and no path robot I hear names me as its
+        parent (lost messages can leave my subtree maximum stale)."""
+        if self.on_path or self._off_path < 3:
+            return False
+        if self.round - self._accepted_at <= self.opts.jump_lock:
+            return False  # an insertion I accepted may have made me a path robot already
+        for m, _ in self.heard.values():
+            if m.parent == self.sn and (m.on_path or m.sub_max == self.gmax):
+                return False
+        return True
+
+    def _jump(self, msgs: dict[int, Message], rd: Readings, pm: Message | None) -> int | None:
+        """The path robot to jump to: the largest key below mine among the path robots I
+        hear and can reach, if it is nearer my place than my parent is. I am off the path,
+        so no path robot is in my subtree and the jump cannot close a cycle; to be sure my
+        own view is not stale, I must have been off the path a few rounds and not have
+        accepted a request lately."""
+        if not self._may_jump():
+            return None
+        best: Message | None = None
+        bracket: Message | None = None
+        for sn in msgs:
+            m = self._fresh(sn)
+            if (
+                m is None
+                or not (m.go and m.on_path and m.key < self.key)
+                or sn == self.parent
+                or m.requesting
+                or (m.succ_key is not None and m.succ_key < m.key)  # about to be repaired
+                or not self._in_reach(sn, rd, True, True)
+                or self.sn in self._ancestors(m.parent)
+            ):
+                continue
+            brackets_me = m.succ_key is not None and self.key < m.succ_key
+            if brackets_me and (bracket is None or m.key > bracket.key):
+                bracket = m
+            if best is None or m.key > best.key:
+                best = m
+        best = bracket or best
+        if best is None:
+            return None
+        parent_ok = pm is not None and pm.on_path and pm.key < self.key
+        if parent_ok and best.key <= pm.key:
+            return None  # my parent is already the nearest below me that I can reach
+        if parent_ok and pm.succ_key is not None and self.key < pm.succ_key:
+            return None  # I am where I belong: between my parent and its successor
+        return best.sn

@@ -1,0 +1,124 @@
+"""Fault recovery (SPEC §4.4): a robot cut off from the root re-attaches to a live neighbour,
+a robot that arrives late joins the tree, and a lost minimum starts a new election in a new
+epoch."""
+
+from __future__ import annotations
+
+import math
+
+from controllers.messages import NONE, Message
+from controllers.readings import Readings
+
+
+class Recovery:
+    """Mixed into ``SortingController`` (``controller.py``), whose state it reads and writes."""
+
+    def _restart(self, epoch: int) -> None:
+        """Forget the tree and join (or start) the election of ``epoch``."""
+        self.epoch = epoch
+        self.root, self.dist, self.parent = self.key, 0, NONE
+        self.stable, self.complete, self.go = 0, False, False
+        self._go_round = None
+        self.children = []
+        self.sub_max = self.gmax = self.key
+        self.on_path, self.fparent = False, NONE
+        self.request = self.accepted = None
+        self.approach = NONE
+        self._sight, self._sight_wait = self.opts.line_of_sight, 0
+        self.seq = self._fresh_seq = 0
+        self.stale = False
+        self._fresh_round = self.round
+        # I may still be coasting from my last step: a parent chosen now could end up just
+        # beyond range, so wait until I have stood still
+        self._hold = self.round + 2
+
+    def _freshness(self, msgs: dict[int, Message], rd: Readings) -> None:
+        """Only the live root advances ``seq``; a robot whose seq stands still is cut off.
+
+        Every robot copies its parent's seq as it hears it, lower or higher: a new parent
+        deeper in the tree carries an older seq, and that is no sign of being cut off.
+        A cut-off robot adopts a live neighbour whose seq is ahead of its own by more than
+        ``seq_margin``. Its own descendants cannot be that far ahead (their seq is copied
+        from it, a few rounds late at most), so adoption never closes a cycle. A robot cut
+        off for long with nobody live in reach (the min is gone) starts a new election.
+        """
+        if self.parent == NONE:
+            self.seq += 1
+        else:
+            pm = msgs.get(self.parent)
+            if pm is not None:
+                self.seq = self._newest_seq(pm)
+        if self.seq != self._fresh_seq:
+            self._fresh_seq, self._fresh_round = self.seq, self.round
+        silent = self.round - self._fresh_round
+        self.stale = silent > self.opts.stale_rounds
+        if not self.stale:
+            return
+        live = [
+            m
+            for m in msgs.values()
+            if m.go
+            and not m.stale
+            and m.root == self.root
+            and m.seq > self.seq + self.opts.seq_margin
+            and self.sn not in self._ancestors(m.parent)  # one that just joined me is below
+        ]
+        near = [
+            (math.hypot(*rd.neighbours[m.sn]), m.sn, m) for m in live if self._in_reach(m.sn, rd)
+        ]
+        if near:
+            _, _, m = min(near)
+            self._attach(m)
+            self.switches += 1
+        elif silent > self.opts.stale_rounds + self.opts.neighbour_timeout:
+            self._restart(self.epoch + 1)
+
+    def _newest_seq(self, pm: Message) -> int:
+        """My parent's seq, or newer: the largest seq among my ancestors whose messages I
+        heard lately. Copied one hop per delivered message, the root's count can stand
+        still for rounds deep down a long path on a lossy bus; read off the farthest
+        ancestor I hear, it does not, while a subtree cut from the root still freezes
+        (its walk ends at the robot that is gone)."""
+        best = pm.seq
+        seen = {self.sn, pm.sn}
+        x = pm.parent
+        while x != NONE and x not in seen:
+            seen.add(x)
+            m = self._fresh(x)
+            if m is None:
+                break
+            best = max(best, m.seq)
+            x = m.parent
+        return best
+
+    def _attach(self, m: Message) -> None:
+        self.parent, self.root, self.dist = m.sn, m.root, m.dist + 1
+        self.seq = self._fresh_seq = m.seq
+        self._fresh_round = self.round
+        self.stale = False
+        self.go = True
+        self.request = self.accepted = None
+        self.approach = NONE
+        self._sight = self.opts.line_of_sight
+        self.quiet_until = self.round + 2
+
+    def _join(self, msgs: dict[int, Message], rd: Readings) -> bool:
+        """A robot that arrives after the election (all its neighbours already go) attaches
+        to the nearest live one; if it is smaller than their root, it calls a new election."""
+        if not msgs or not all(m.go for m in msgs.values()) or self.lagging:
+            return False
+        if any(self.key < m.root for m in msgs.values()):
+            self._restart(self.epoch + 1)
+            return True
+        live = [m for m in msgs.values() if not m.stale]
+        near = sorted(
+            (math.hypot(*rd.neighbours[m.sn]), m.sn) for m in live if m.sn in rd.neighbours
+        )
+        self.approach = NONE
+        for _, sn in near:
+            if self._in_reach(sn, rd):
+                self._attach(msgs[sn])
+                return True
+        if near:
+            self.approach = near[0][1]  # out of reach: go nearer first
+        return True

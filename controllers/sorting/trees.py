@@ -1,0 +1,160 @@
+"""The feedback tree and what a robot knows of the path beyond its sensors (SPEC §4.2): the
+convergecast of subtree maxima that puts a robot on the main path, and, under the ``slots``
+rule, its turn into the root's frame and its rank, the path's length and both ends, read
+along the tree from the messages it heard."""
+
+from __future__ import annotations
+
+import math
+
+from controllers.messages import NONE, Message
+from controllers.readings import Readings
+from controllers.slots import ZERO, theta_from, turn
+
+
+class Trees:
+    """Mixed into ``SortingController`` (``controller.py``), whose state it reads and writes."""
+
+    def _feedback(self, msgs: dict[int, Message]) -> None:
+        """Continuous convergecast of subtree maxima; on path iff the max is below me."""
+        self.children = [
+            sn for sn, m in msgs.items() if m.parent == self.sn and m.root == self.root
+        ]
+        best = self.key
+        for c in self.children:
+            if msgs[c].sub_max > best:
+                best = msgs[c].sub_max
+        self.sub_max = best
+        if self.parent == NONE:
+            self.gmax = self.sub_max
+            self.dist = 0
+        else:
+            pm = msgs.get(self.parent)
+            if pm is not None:
+                self.gmax = max(pm.gmax, self.sub_max)
+                self.dist = pm.dist + 1
+        self.on_path = self.sub_max == self.gmax
+        self.fparent = NONE
+        if self.on_path and self.key != self.gmax:
+            for c in self.children:
+                if msgs[c].sub_max == self.gmax:
+                    self.fparent = c
+                    break
+
+    def _fresh(self, sn: int) -> Message | None:
+        got = self.heard.get(sn)
+        if got is None or got[1] < self.round - self.opts.fresh_rounds:
+            return None
+        m = got[0]
+        return m if m.epoch == self.epoch and m.root == self.root else None
+
+    def _ancestors(self, x: int) -> set[int]:
+        """The robots above ``x`` (a robot's parent) as far as the messages I heard lately
+        tell, ``x`` included."""
+        out: set[int] = set()
+        while x != NONE and x not in out:
+            out.add(x)
+            if x == self.sn:
+                break  # I know my own parent better than any message does
+            n = self._fresh(x)
+            if n is None:
+                break
+            x = n.parent
+        return out
+
+    def _align(self, msgs: dict[int, Message], rd: Readings) -> None:
+        """Learn my turn into the root's frame from neighbours' probes of me, and probe a
+        neighbour in turn (first those without a theta). A probe was measured when its
+        message was sent, so it pairs with my reading of the prober from the round before;
+        during the election nobody moves, and later only pairs that barely changed count.
+        Each pair gives a sample; theta is their circular mean weighted by the squared
+        distance to the prober, as a bearing to a far robot is the least noisy."""
+        if self._theta_root != self.root:
+            self.theta, self._theta_root, self._theta_sum = None, self.root, (0.0, 0.0)
+        if self.key == self.root:
+            self.theta = 0.0
+        else:
+            for sn in sorted(msgs):
+                m = msgs[sn]
+                if (
+                    m.probe_to != self.sn
+                    or m.theta is None
+                    or m.probe_at is None
+                    or m.root != self.root
+                    or self.heard[sn][1] != self.round
+                ):
+                    continue
+                before = self._last_nb.get(sn)
+                now = rd.neighbours.get(sn)
+                if before is None or now is None:
+                    continue
+                still = not (self.go or m.go) or math.dist(before, now) < self.opts.still
+                if not still:
+                    continue
+                sample = theta_from(before, m.probe_at, m.theta)
+                if sample is None:
+                    continue
+                w = before[0] ** 2 + before[1] ** 2
+                c, s = self._theta_sum
+                self._theta_sum = (c + w * math.cos(sample), s + w * math.sin(sample))
+                self.theta = math.atan2(self._theta_sum[1], self._theta_sum[0])
+        self.probe_to, self.probe_at = NONE, None
+        if self.theta is not None:
+            near = [sn for sn, m in msgs.items() if m.root == self.root and sn in rd.neighbours]
+            want = sorted(sn for sn in near if msgs[sn].theta is None) or sorted(near)
+            if want:
+                self.probe_to = want[self.round % len(want)]
+                self.probe_at = rd.neighbours[self.probe_to]
+        self._last_nb = dict(rd.neighbours)
+
+    def _walk(self, first: int, down: bool, rd: Readings) -> tuple[Message, int] | None:
+        """The farthest robot I sense along the tree from ``first`` (my parent, or my path
+        successor with ``down``), following the parent (successor) pointers of the
+        messages I heard, and its hop count from me: rank, length and the vectors to the
+        ends then travel many hops a round, not one, and cross fewer noisy hops."""
+        nb = rd.neighbours
+        m = self._fresh(first)
+        if m is None or first not in nb:
+            return None
+        hops, seen = 1, {self.sn, first}
+        while True:
+            nxt = m.fparent if down else m.parent
+            if nxt == NONE or nxt in seen or nxt not in nb:
+                return m, hops
+            n = self._fresh(nxt)
+            if n is None or not n.go or (down and not n.on_path):
+                return m, hops
+            seen.add(nxt)
+            m, hops = n, hops + 1
+
+    def _chain(self, msgs: dict[int, Message], rd: Readings) -> None:
+        """Rank, path length and vectors to both ends in the root's frame, from the
+        farthest robots I sense up and down the tree. Unknown (None / 0) where the chain
+        is cut."""
+        nb = rd.neighbours
+        self._off_path = 0 if self.on_path else self._off_path + 1
+        fm = self._fresh(self.fparent) if self.fparent != NONE else None
+        self.succ_key = fm.key if fm is not None else None
+        th = self.theta
+        self.to_min = None
+        if self.parent == NONE:
+            self.to_min = ZERO
+        else:
+            up = self._walk(self.parent, False, rd)
+            if up is not None:
+                a, hops = up
+                self.dist = a.dist + hops
+                if a.to_min is not None and th is not None:
+                    ex, ey = turn(nb[a.sn], th)
+                    self.to_min = (ex + a.to_min[0], ey + a.to_min[1])
+        self.to_max, self.length = None, 0
+        if self.key == self.gmax:
+            self.to_max, self.length = ZERO, self.dist + 1
+        elif self.on_path and fm is not None and fm.parent == self.sn:
+            down = self._walk(self.fparent, True, rd)
+            if down is not None:
+                z, _ = down
+                self.length = z.length
+                if z.to_max is not None and th is not None:
+                    ex, ey = turn(nb[z.sn], th)
+                    self.to_max = (ex + z.to_max[0], ey + z.to_max[1])
