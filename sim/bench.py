@@ -32,7 +32,10 @@ def bench_scenario(n: int, seed: int = 0, avoidance: str = "none") -> sc.Scenari
 
 def bare_pymunk(sim: Simulation, rounds: int, rng: np.random.Generator) -> float:
     """Seconds for pymunk alone to step the same discs for ``rounds`` rounds."""
-    s = sim.scenario
+    return _step_bare(sim.scenario, sim.positions_by_id(), rounds, rng)
+
+
+def _step_bare(s: sc.Scenario, positions: dict, rounds: int, rng: np.random.Generator) -> float:
     w = World(
         s.world.size,
         s.robots.radius,
@@ -41,7 +44,7 @@ def bare_pymunk(sim: Simulation, rounds: int, rng: np.random.Generator) -> float
         s.physics.substeps,
         s.robots.speed,
     )
-    for rid, p in sim.positions_by_id().items():
+    for rid, p in positions.items():
         w.add_robot(rid, p, 0.0)
     n = len(w.ids)
     dt = s.physics.round_dt / s.physics.substeps
@@ -93,8 +96,36 @@ def measure(n: int, avoidance: str, rounds: int) -> dict:
     }
 
 
+def physics_only(n: int, rounds: int) -> dict:
+    """A row for pymunk alone: ``n`` discs on a jittered grid at the paper's density, no
+    controllers (the swarm's own size limit is the controllers, not the physics)."""
+    s = bench_scenario(n)
+    side = s.world.size[0]
+    k = math.ceil(math.sqrt(n))
+    rng = np.random.default_rng(0)
+    cell = side / k
+    ij = np.array([(i, j) for i in range(k) for j in range(k)][:n], dtype=float)
+    pts = (ij + 0.5) * cell + rng.uniform(-0.2, 0.2, (n, 2)) * (cell - 2 * s.robots.radius)
+    wall = _step_bare(s, dict(enumerate(pts.tolist())), rounds, rng)
+    per = wall / (n * rounds) * 1e6
+    return {
+        "n": n,
+        "avoidance": "physics-only",
+        "rounds": rounds,
+        "robot_rounds_per_s": round(n * rounds / wall, 1),
+        "us_per_robot_round": round(per, 3),
+        "bare_pymunk_us_per_robot_round": round(per, 3),
+        "ratio_to_bare": 1.0,
+        "peak_rss_mb": round(peak_rss_mb(), 1),
+    }
+
+
 def main(
-    sizes: list[int], rounds: int, avoidances: list[str] | None = None, json_out: str | None = None
+    sizes: list[int],
+    rounds: int,
+    avoidances: list[str] | None = None,
+    json_out: str | None = None,
+    physics: list[int] | None = None,
 ) -> int:
     avoidances = avoidances or ["none", "fgm"]
     print(f"rounds per size: {rounds} (after the election, so robots move)")
@@ -118,6 +149,14 @@ def main(
                 f"{row['bare_pymunk_us_per_robot_round']:>18.2f} {row['ratio_to_bare']:>6.1f} "
                 f"{row['neighbours']:>10.1f} {row['peak_rss_mb']:>8.0f}"
             )
+    for n in physics or []:
+        row = physics_only(n, rounds)
+        rows.append(row)
+        print(
+            f"{n:>6} {'physics':>9} {row['robot_rounds_per_s']:>15.0f} "
+            f"{row['us_per_robot_round']:>15.2f}   (pymunk alone, no controllers) "
+            f"{row['peak_rss_mb']:>8.0f} MB"
+        )
     if json_out:
         import json
 

@@ -41,7 +41,10 @@ def _parser() -> argparse.ArgumentParser:
     bench = sub.add_parser("bench", help="measure per-round cost against bare pymunk")
     bench.add_argument("--sizes", default="60,250,1000")
     bench.add_argument("--rounds", type=int, default=100)
-    bench.add_argument("--avoidance", default="none,fgm", help="comma-separated: none, fgm")
+    bench.add_argument("--avoidance", default="none,fgm", help="comma-separated: none, fgm, orca")
+    bench.add_argument(
+        "--physics-only", default="", help="sizes stepped by pymunk alone, e.g. 100000"
+    )
     bench.add_argument("--json", help="write the rows here as JSON")
     bench.add_argument(
         "--render", action="store_true", help="instead: the cost of a GIF on paper-60, 1000 rounds"
@@ -228,11 +231,15 @@ def main(argv: Sequence[str] | None = None) -> int:
                 sizes = [int(x) for x in args.sizes.split(",")]
             except ValueError:
                 raise ScenarioError("bench", "a comma list of integers", "--sizes") from None
+            try:
+                physics = [int(x) for x in args.physics_only.split(",") if x.strip()]
+            except ValueError:
+                raise ScenarioError("bench", "a comma list of integers", "--physics-only") from None
             methods = args.avoidance.split(",")
-            if any(m not in ("none", "fgm") for m in methods) or min(sizes) < 2:
+            if any(m not in ("none", "fgm", "orca") for m in methods) or min(sizes) < 2:
                 key = "--sizes" if min(sizes) < 2 else "--avoidance"
-                raise ScenarioError("bench", "sizes >= 2; methods none, fgm", key)
-            return bench_main(sizes, args.rounds, methods, args.json)
+                raise ScenarioError("bench", "sizes >= 2; methods none, fgm, orca", key)
+            return bench_main(sizes, args.rounds, methods, args.json, physics)
         if args.command == "table1":
             from sim.table1 import main as table1_main
 

@@ -1,0 +1,29 @@
+"""``swarmorder bench`` writes the rows of SPEC §8 (figures are not asserted: they are
+timings, which a shared machine cannot promise)."""
+
+import json
+
+from sim.cli import main
+
+FIELDS = {
+    "n", "avoidance", "rounds", "robot_rounds_per_s", "us_per_robot_round",
+    "bare_pymunk_us_per_robot_round", "ratio_to_bare", "peak_rss_mb",
+}  # fmt: skip
+
+
+def test_bench_rows_have_the_spec_fields(tmp_path):
+    out = tmp_path / "b.json"
+    args = ["bench", "--sizes", "20", "--rounds", "2", "--avoidance", "none,orca"]
+    assert main([*args, "--physics-only", "50", "--json", str(out)]) == 0
+    rows = json.loads(out.read_text())
+    assert [(r["n"], r["avoidance"]) for r in rows] == [
+        (20, "none"),
+        (20, "orca"),
+        (50, "physics-only"),
+    ]
+    for r in rows:
+        assert set(r) >= FIELDS and r["rounds"] == 2 and r["us_per_robot_round"] > 0
+
+
+def test_bench_refuses_an_unknown_method_with_exit_2():
+    assert main(["bench", "--sizes", "20", "--avoidance", "rvo"]) == 2
