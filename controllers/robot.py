@@ -78,6 +78,9 @@ class Robot:
             if math.hypot(*c.step) >= 1e-3:  # slow, but on the way: not stuck
                 f, creeping = c, True
         step = limit_step(f.step, d.keep, p.safe_link, p.hardware.speed)
+        # who held me back, from the step I wanted: a pull-back below would hide it, and a
+        # robot following a boundary would then step out and back for ever, untugged
+        held_by = _holder(f.step, step, d, p) if slots else NONE
         if step == (0.0, 0.0) and not self.brain.anchored:
             back = pull_back(list(d.keep), p.safe_link, p.hardware.speed)
             if back is not None:  # a stretched edge: step back toward it, avoiding as ever
@@ -85,7 +88,6 @@ class Robot:
                 step = limit_step(f.step, d.keep, p.safe_link, p.hardware.speed)
         want = math.hypot(*goal)
         got = math.hypot(*step)
-        held_by = _holder(f.step, step, d, p) if slots else NONE
         # within a disc of its aim, a robot is as good as there: escaping would only take
         # it away and back, over and over (slots rule; the paper's rule is unchanged)
         near = slots and to_aim < 2 * p.hardware.radius

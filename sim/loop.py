@@ -17,7 +17,13 @@ from controllers.readings import Segment
 from controllers.robot import Robot
 from sim import metrics, obstacles
 from sim.bus import Bus
-from sim.placement import components, line_length_needed, make_layout, minmax_distance
+from sim.placement import (
+    components,
+    line_blocked,
+    line_length_needed,
+    make_layout,
+    minmax_distance,
+)
 from sim.result import Result, RobotState
 from sim.scenario import Scenario
 from sim.sensing import neighbour_pairs, read_all
@@ -91,6 +97,11 @@ class Simulation:
         if not self.feasible:
             self.warnings.append(
                 f"min-max distance is below {need:.1f}: the robots cannot fit on one line"
+            )
+        if line_blocked(layout.values, layout.ids, layout.positions, s):
+            self.feasible = False
+            self.warnings.append(
+                "the min-max segment crosses an obstacle: part of the line cannot be reached"
             )
         self.round = 0
         self.sorted_round: int | None = None
@@ -461,5 +472,6 @@ class Simulation:
 
 
 def run(scenario: Scenario, **kwargs) -> Result:
-    """Run a scenario to convergence or ``stop.max_rounds``; the notebook entry point."""
+    """Run a scenario to its stop criterion or ``stop.max_rounds`` (``swarmorder.run`` wraps
+    it, with a seed and overrides, for notebooks)."""
     return Simulation(scenario).run(**kwargs)

@@ -45,6 +45,28 @@ def minmax_distance(values: np.ndarray, ids: np.ndarray, positions: np.ndarray) 
     return float(np.linalg.norm(positions[order[-1]] - positions[order[0]]))
 
 
+def line_blocked(values: np.ndarray, ids: np.ndarray, positions: np.ndarray, s: Scenario) -> bool:
+    """Whether the min-max segment runs through an obstacle (or too near one for a disc):
+    then some slots of the line cannot be reached by any rule."""
+    if not s.obstacles:
+        return False
+    order = np.lexsort((ids, values))
+    a, b = positions[order[0]], positions[order[-1]]
+    k = max(2, int(np.ceil(np.linalg.norm(b - a) / (s.robots.radius / 2))) + 1)
+    pts = a + (b - a) * np.linspace(0.0, 1.0, k)[:, None]
+    return not bool(clearance_ok(pts, s, s.avoidance.margin).all())
+
+
+def _line_fits(
+    values: np.ndarray, ids: np.ndarray, pos: np.ndarray, s: Scenario, need: float
+) -> bool:
+    """``fit_line``: the min and the max far enough apart, and the segment between them clear
+    of every obstacle."""
+    if not s.robots.fit_line:
+        return True
+    return minmax_distance(values, ids, pos) >= need and not line_blocked(values, ids, pos, s)
+
+
 def _random_positions(rng: np.random.Generator, s: Scenario) -> np.ndarray | None:
     """Uniform discs clear of each other and of obstacles, by rejection in batches."""
     n, radius, gap = s.n, s.robots.radius, s.avoidance.margin
@@ -113,11 +135,12 @@ def make_layout(s: Scenario, rng: np.random.Generator, source: str = "scenario")
         if len(components(pos, r.comm_range)) > 1:
             failures["connected"] += 1
             continue
-        if minmax_distance(values, ids, pos) < need:
+
+        if not _line_fits(values, ids, pos, s, need):
             # The same layout with other values often fits: try a few permutations.
             for _ in range(20):
                 values = rng.permutation(n).astype(float)
-                if minmax_distance(values, ids, pos) >= need:
+                if _line_fits(values, ids, pos, s, need):
                     break
             else:
                 failures["fit_line"] += 1
@@ -127,7 +150,8 @@ def make_layout(s: Scenario, rng: np.random.Generator, source: str = "scenario")
     what = {
         "overlap": "robots do not fit without overlapping",
         "connected": "no connected communication graph found (comm_range too small?)",
-        "fit_line": f"min-max distance never reached {need:.1f} (fit_line)",
+        "fit_line": f"min-max distance never reached {need:.1f}, or the min-max segment "
+        "always crossed an obstacle (fit_line)",
     }[worst]
     raise ScenarioError(
         source, f"random placement failed after {sum(failures.values())} tries: {what}", "robots"

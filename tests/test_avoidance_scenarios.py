@@ -91,3 +91,54 @@ def test_the_default_rule_on_seeds_no_rule_was_tuned_on(n, seed):
     _no_contact(r)
     why = straight_sorted_line(r)
     assert not why, why
+
+
+def _centre_disc(seed: int, n: int = 30, radius: float = 8, y: float = 50) -> sc.Scenario:
+    obstacle = {"circle": {"center": [50, y], "radius": radius}}
+    doc = {"robots": {"count": n}, "obstacles": [obstacle]}
+    return sc.from_dict(doc, source="centre-disc.yaml").with_overrides(seed=seed)
+
+
+def test_random_placement_keeps_the_line_clear_of_obstacles():
+    # fit_line: no random layout is drawn whose min-max segment runs through an obstacle
+    # (no rule could put robots on that part of it); seed 1 drew one before
+    from sim.loop import Simulation
+
+    for seed in range(8):
+        sim = Simulation(_centre_disc(seed))
+        keys = sim.keys()
+        order = sorted(keys, key=keys.__getitem__)
+        pos = sim.positions_by_id()
+        a, b = pos[order[0]], pos[order[-1]]
+        t = np.linspace(0, 1, 400)[:, None]
+        line = a + (b - a) * t
+        assert np.hypot(*(line - [50, 50]).T).min() > 8 + 0.5, seed
+        assert sim.feasible and not sim.warnings
+
+
+def test_a_line_through_an_obstacle_is_reported_infeasible():
+    from sim.loop import Simulation
+
+    robots = [
+        {"id": 0, "value": 0, "position": [30, 50]},
+        {"id": 1, "value": 2, "position": [70, 50]},
+        {"id": 2, "value": 1, "position": [50, 35]},
+    ]
+    doc = {"robots": {"list": robots}, "obstacles": [{"circle": {"center": [50, 50], "radius": 5}}]}
+    sim = Simulation(sc.from_dict(doc))
+    assert not sim.feasible and "crosses an obstacle" in sim.warnings[0]
+
+
+@pytest.mark.parametrize(
+    "seed, n, radius, y",
+    [
+        (1, 30, 8, 50),  # its line ran through the disc before placement kept it clear
+        (4, 40, 12, 45),  # the path wrapped round the disc: boundary following out and the
+        # link guard's pull-back in, every other round, until a cut step also tugged
+    ],
+)
+def test_a_random_swarm_around_a_central_disc_forms_its_line(seed, n, radius, y):
+    r = run(_centre_disc(seed, n, radius, y).with_overrides(**{"stop.until": "line"})).to_dict()
+    _no_contact(r)
+    why = straight_sorted_line(r)
+    assert not why, why
