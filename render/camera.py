@@ -54,7 +54,7 @@ class Camera:
             return
         lo, hi = points.min(axis=0) - margin, points.max(axis=0) + margin
         span = hi - lo
-        pad = np.maximum(MIN_PAD, PAD * span.max())
+        pad = max(MIN_PAD, PAD * float(span.max()))
         tx, ty = (lo + hi) / 2
         half = max((span[0] + 2 * pad) / 2, (span[1] + 2 * pad) / 2 / self.aspect, MIN_WIDTH / 2)
         half = min(half, self._world_half())

@@ -11,6 +11,7 @@ import matplotlib
 import numpy as np
 
 from sim.mode import Mode
+from sim.paper import PAPER
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
@@ -31,11 +32,6 @@ def load_results(paths: list[str | Path]) -> list[dict]:
                 if item.get("status") != "failed":
                     out.append(item.get("result", item))  # sweep records wrap their result
     return [r for r in out if "rounds" in r and "n" in r]
-
-
-# The paper's Table 1: iterations at n robots without collision detection (Fig. 11) and
-# with it (Fig. 12), drawn beside ours
-PAPER_ROUNDS = {15: (132, 138), 30: (155, 230), 45: (174, 1252), 60: (196, 2960)}
 
 
 @dataclass(frozen=True)
@@ -83,9 +79,10 @@ def _plot(series: dict[str, Series], ylabel: str, title: str, path: Path, paper=
             )  # fmt: skip
             marked = True
     if paper:
-        ns = sorted(PAPER_ROUNDS)
+        # the paper's Table 1: without collision detection (Fig. 11) and with it (Fig. 12)
+        ns = sorted(PAPER)
         for k, name, style in ((0, "without avoidance", "s--"), (1, "with avoidance", "D:")):
-            ys = [PAPER_ROUNDS[n][k] for n in ns]
+            ys = [PAPER[n][k] for n in ns]
             ax.plot(ns, ys, style, color="black", mfc="none", label=f"paper, {name}")
     ax.set_xlabel("number of robots")
     ax.set_ylabel(ylabel)

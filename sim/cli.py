@@ -235,10 +235,11 @@ def main(argv: Sequence[str] | None = None) -> int:
                 physics = [int(x) for x in args.physics_only.split(",") if x.strip()]
             except ValueError:
                 raise ScenarioError("bench", "a comma list of integers", "--physics-only") from None
-            methods = args.avoidance.split(",")
-            if any(m not in ("none", "fgm", "orca") for m in methods) or min(sizes) < 2:
-                key = "--sizes" if min(sizes) < 2 else "--avoidance"
-                raise ScenarioError("bench", "sizes >= 2; methods none, fgm, orca", key)
+            from sim.sweep import parse_methods
+
+            if min(sizes) < 2:
+                raise ScenarioError("bench", "sizes >= 2", "--sizes")
+            methods = parse_methods(args.avoidance)
             return bench_main(sizes, args.rounds, methods, args.json, physics)
         if args.command == "table1":
             from sim.table1 import main as table1_main

@@ -12,23 +12,10 @@ from collections import defaultdict
 from collections.abc import Iterable
 from pathlib import Path
 
-from controllers.avoidance import FILTERS
 from sim import scenario as sc
 from sim.errors import ScenarioError
 from sim.summary import percentile
-from sim.sweep import Job, Store, executor, parse_seeds, row_of, run_jobs
-
-METHODS = ("none", "fgm", "orca")
-
-
-def parse_methods(text: str) -> list[str]:
-    methods = [m.strip() for m in text.split(",") if m.strip()]
-    for m in methods:
-        if m not in FILTERS:
-            raise ScenarioError("--avoidance", f"unknown method {m!r} ({', '.join(FILTERS)})")
-    if not methods:
-        raise ScenarioError("--avoidance", "name at least one method")
-    return methods
+from sim.sweep import Job, Store, executor, parse_methods, parse_seeds, row_of, run_jobs
 
 
 def jobs(files: list[str], seeds: Iterable[int], methods: list[str]) -> list[Job]:

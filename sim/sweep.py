@@ -123,6 +123,19 @@ def parse_seeds(text: str) -> range:
     return seeds
 
 
+def parse_methods(text: str, extra: tuple[str, ...] = ()) -> list[str]:
+    """A comma list of avoidance methods (the registry's names, and ``extra`` modes such as
+    ``point``); ScenarioError naming ``--avoidance`` otherwise."""
+    methods = [m.strip() for m in text.split(",") if m.strip()]
+    known = [*FILTERS, *extra]
+    for m in methods:
+        if m not in known:
+            raise ScenarioError("--avoidance", f"unknown method {m!r} ({', '.join(known)})")
+    if not methods:
+        raise ScenarioError("--avoidance", "name at least one method")
+    return methods
+
+
 def parse_rules(text: str | None) -> list[str | None]:
     """``paper``, ``slots`` or ``paper,slots``; None keeps what each scenario file says."""
     if text is None:
@@ -284,11 +297,7 @@ def main(
     goal_pairs: str | None = None,
     rule: str | None = None,
 ) -> int:
-    methods = [a.strip() for a in avoidance.split(",") if a.strip()]
-    known = ", ".join([*FILTERS, "point"])
-    for m in methods:
-        if m != "point" and m not in FILTERS:
-            raise ScenarioError("--avoidance", f"unknown method {m!r} ({known})")
+    methods = parse_methods(avoidance, extra=("point",))
     seed_range = parse_seeds(seeds)
     pairs = parse_goal_pairs(goal_pairs)
     rules = parse_rules(rule)

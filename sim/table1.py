@@ -13,9 +13,9 @@ from pathlib import Path
 
 from sim.errors import ScenarioError
 from sim.mode import Mode
+from sim.paper import PAPER
 from sim.sweep import Job, Store, executor, run_jobs
 
-PAPER = {15: (132, 138), 30: (155, 230), 45: (174, 1252), 60: (196, 2960)}
 MODES = {
     "point": Mode("none", solid=False),
     "solid": Mode("none"),
