@@ -45,26 +45,37 @@ def minmax_distance(values: np.ndarray, ids: np.ndarray, positions: np.ndarray) 
     return float(np.linalg.norm(positions[order[-1]] - positions[order[0]]))
 
 
-def line_blocked(values: np.ndarray, ids: np.ndarray, positions: np.ndarray, s: Scenario) -> bool:
+def line_blocked(
+    values: np.ndarray, ids: np.ndarray, positions: np.ndarray, s: Scenario, room: float = 0.0
+) -> bool:
     """Whether the min-max segment runs through an obstacle (or too near one for a disc):
-    then some slots of the line cannot be reached by any rule."""
+    then some slots of the line cannot be reached by any rule. With ``room``, also
+    whether it runs within ``room`` more of one."""
     if not s.obstacles:
         return False
     order = np.lexsort((ids, values))
     a, b = positions[order[0]], positions[order[-1]]
     k = max(2, int(np.ceil(np.linalg.norm(b - a) / (s.robots.radius / 2))) + 1)
     pts = a + (b - a) * np.linspace(0.0, 1.0, k)[:, None]
-    return not bool(clearance_ok(pts, s, s.avoidance.margin).all())
+    return not bool(clearance_ok(pts, s, s.avoidance.margin + room).all())
 
 
 def _line_fits(
     values: np.ndarray, ids: np.ndarray, pos: np.ndarray, s: Scenario, need: float
 ) -> bool:
     """``fit_line``: the min and the max far enough apart, and the segment between them clear
-    of every obstacle."""
+    of every obstacle, with room for a disc to pass between the line and the obstacle.
+
+    A line that grazes an obstacle can be formed, but a robot that ends up on the
+    obstacle's side of it cannot get past there to its slot: it must cross the line,
+    through its neighbours' discs, or go all the way round the obstacle.
+    """
     if not s.robots.fit_line:
         return True
-    return minmax_distance(values, ids, pos) >= need and not line_blocked(values, ids, pos, s)
+    passage = 2 * (2 * s.robots.radius + s.avoidance.margin)
+    if minmax_distance(values, ids, pos) < need:
+        return False
+    return not line_blocked(values, ids, pos, s, room=passage)
 
 
 def _random_positions(rng: np.random.Generator, s: Scenario) -> np.ndarray | None:

@@ -16,6 +16,17 @@ def order_along_minmax_line(result: dict) -> tuple[list[int], list[int]]:
     return sorted(proj, key=proj.__getitem__), [r["id"] for r in by_key]
 
 
+def ends_moved(result: dict, start: dict[int, np.ndarray]) -> float:
+    """How far the min and the max ended from where they started (SPEC §4.3: they never
+    move), from positions alone."""
+    robots = [r for r in result["robots"] if not r.get("removed")]
+    by_key = sorted(robots, key=lambda r: (r["value"], r["id"]))
+    return max(
+        float(np.hypot(r["x"] - start[r["id"]][0], r["y"] - start[r["id"]][1]))
+        for r in (by_key[0], by_key[-1])
+    )
+
+
 def sorted_on_line(result: dict) -> bool:
     by_line, by_key = order_along_minmax_line(result)
     return by_line == by_key

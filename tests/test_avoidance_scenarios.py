@@ -2,11 +2,11 @@
 
 import numpy as np
 import pytest
-from physical import sorted_on_line, straight_sorted_line
+from physical import ends_moved, sorted_on_line, straight_sorted_line
 
 from sim import obstacles
 from sim import scenario as sc
-from sim.loop import run
+from sim.loop import Simulation, run
 
 
 def _run(name: str, seed: int = 0, max_rounds: int | None = None) -> dict:
@@ -35,6 +35,9 @@ def test_the_default_rule_ends_on_a_straight_sorted_line(n, seed):
     why = straight_sorted_line(r)
     assert not why, why
     assert r["converged"] and r["line"]["formed"]
+    # and the line is where the min and the max started: they never move (SPEC §4.3)
+    start = Simulation(sc.load(f"scenarios/paper-{n}.yaml").with_overrides(seed=seed))
+    assert ends_moved(r, start.positions_by_id()) < 1e-6
 
 
 @pytest.mark.parametrize("name, seed", [("paper-30", 0), ("paper-45", 1), ("paper-60", 2)])
@@ -101,9 +104,12 @@ def _centre_disc(seed: int, n: int = 30, radius: float = 8, y: float = 50) -> sc
 
 def test_random_placement_keeps_the_line_clear_of_obstacles():
     # fit_line: no random layout is drawn whose min-max segment runs through an obstacle
-    # (no rule could put robots on that part of it); seed 1 drew one before
+    # (no rule could put robots on that part of it; seed 1 drew one before), nor so near
+    # one that a disc cannot pass between the line's discs and the obstacle
     from sim.loop import Simulation
 
+    radius, margin = 0.5, 0.1
+    passage = radius + margin + 2 * (2 * radius + margin)
     for seed in range(8):
         sim = Simulation(_centre_disc(seed))
         keys = sim.keys()
@@ -112,8 +118,30 @@ def test_random_placement_keeps_the_line_clear_of_obstacles():
         a, b = pos[order[0]], pos[order[-1]]
         t = np.linspace(0, 1, 400)[:, None]
         line = a + (b - a) * t
-        assert np.hypot(*(line - [50, 50]).T).min() > 8 + 0.5, seed
+        assert np.hypot(*(line - [50, 50]).T).min() > 8 + passage - 0.05, seed
         assert sim.feasible and not sim.warnings
+
+
+def test_a_line_that_grazes_an_obstacle_is_drawn_again():
+    # a random triangle layout whose line ran 1.5 from a corner: a robot between the line
+    # and the corner could get past neither, and the line never formed (seed 1)
+    from sim import obstacles
+    from sim.loop import Simulation
+
+    doc = {
+        "robots": {"count": 30},
+        "obstacles": [{"polygon": [[40, 42], [60, 42], [50, 60]]}],
+    }
+    for seed in range(6):
+        s = sc.from_dict(doc, source="triangle.yaml").with_overrides(seed=seed)
+        sim = Simulation(s)
+        keys = sim.keys()
+        order = sorted(keys, key=keys.__getitem__)
+        pos = sim.positions_by_id()
+        a, b = pos[order[0]], pos[order[-1]]
+        line = a + (b - a) * np.linspace(0, 1, 400)[:, None]
+        segs = obstacles.segments(s)[4:]
+        assert obstacles.distance_to_segments(line, segs).min() > 2.8 - 0.05, seed
 
 
 def test_a_line_through_an_obstacle_is_reported_infeasible():

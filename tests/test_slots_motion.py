@@ -40,10 +40,17 @@ def test_a_tugged_robot_goes_toward_its_tugger():
     assert _cos(tugged, to_max) > 0.999 and math.hypot(*tugged) > 0.5
 
 
-def test_the_ends_hold_still_unless_tugged():
+def test_the_ends_hold_still_even_when_tugged():
     sw = _path_of_three()
     assert sw.decisions[0].goal_step == (0.0, 0.0)
     assert sw.decisions[2].goal_step == (0.0, 0.0)
+    # 1 tells both ends it is held back by them: they still do not move (SPEC §4.3)
+    sw.outbox[1] = dataclasses.replace(sw.outbox[1], tug=2)
+    sw.step()
+    assert sw.decisions[2].goal_step == (0.0, 0.0)
+    sw.outbox[1] = dataclasses.replace(sw.outbox[1], tug=0)
+    sw.step()
+    assert sw.decisions[0].goal_step == (0.0, 0.0)
 
 
 def test_a_robot_holds_still_for_a_while_after_its_tree_goes():

@@ -35,13 +35,14 @@ class Motion:
             return (0.0, 0.0), keep
         tuggers = [sn for sn in self._tuggers if sn in ids]
         end = self.parent == NONE or self.key == self.gmax
-        if end and not tuggers:
-            return (0.0, 0.0), keep  # the min and the max hold still
+        if end:
+            # the min and the max hold still once the tree goes (SPEC §4.3), tugged or not
+            return (0.0, 0.0), keep
         pp = nb.get(self.parent)
         if pp is None and not end:
             return (0.0, 0.0), keep
         target = self.approach
-        if tuggers:  # a tree neighbour is held back by our edge: go its way (even an end)
+        if tuggers:  # a tree neighbour is held back by our edge: go its way
             tx, ty = nb[max(tuggers, key=lambda sn: math.hypot(*nb[sn]))]
             d = math.hypot(tx, ty)
             near = self.p.safe_link - TUG_SLACK
