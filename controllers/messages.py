@@ -15,6 +15,9 @@ INSERT, DELETE, NAV_MIN, NAV_MAX = 1, 2, 3, 4
 # ``slots`` rule only: a branch robot takes as parent a path robot it hears whose key is
 # below its own, the nearest below it it hears (a navigation of many hops at once)
 JUMP = 5
+# ``slots`` rule only: the max, which never moves, takes another parent when it holds its
+# parent back
+REATTACH = 6
 SIBLING_OPS = (INSERT, NAV_MAX)  # new parent is a child of my parent
 ANCESTOR_OPS = (DELETE, NAV_MIN)  # new parent is my grandparent
 

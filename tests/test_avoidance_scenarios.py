@@ -170,3 +170,20 @@ def test_a_random_swarm_around_a_central_disc_forms_its_line(seed, n, radius, y)
     _no_contact(r)
     why = straight_sorted_line(r)
     assert not why, why
+
+
+def test_a_robot_behind_an_obstacle_is_not_pinned_by_the_max():
+    # a vertical bar between the line and the max's key neighbour, which must go round
+    # its top: its edge to the max, which never moves, held it there for 5,000 rounds
+    # until the max took another parent (seed 5)
+    doc = {
+        "robots": {"count": 30},
+        "obstacles": [{"polygon": [[48, 30], [52, 30], [52, 70], [48, 70]]}],
+    }
+    s = sc.from_dict(doc, source="bar.yaml").with_overrides(seed=5)
+    start = Simulation(s).positions_by_id()
+    r = run(s).to_dict()
+    _no_contact(r)
+    why = straight_sorted_line(r)
+    assert not why, why
+    assert r["line"]["formed"] and ends_moved(r, start) < 1e-6

@@ -79,3 +79,38 @@ def test_creeping_takes_the_free_part_of_the_straight_way_or_slides_along():
     touching = Readings({}, np.array([[1.001 * reach, 0.0]]))
     out = fgm.straight((0.7, 0.7), touching, p).step
     assert abs(out[0]) < 1e-9 and out[1] > 0.1
+
+
+def _held_max():
+    # path 0 <- 1 <- 2 <- 3 (the max); 2 will say the max holds it back
+    robots = {0: (0.0, (0.0, 0.0)), 1: (1.0, (10.0, 0.0)), 2: (2.0, (20.0, 0.0))}
+    robots[3] = (3.0, (18.0, 6.0))
+    return HandSwarm(robots, {0: -1, 1: 0, 2: 1, 3: 2}, SLOTS)
+
+
+def test_the_max_takes_another_parent_when_it_holds_its_parent_back():
+    sw = _held_max()
+    for _ in range(20):
+        sw.step()
+    assert sw.ctrl[3].parent == 2  # untugged, it keeps its parent
+    for _ in range(30):
+        sw.outbox[2] = dataclasses.replace(sw.outbox[2], tug=3)
+        sw.step()
+        assert sw.decisions[3].goal_step == (0.0, 0.0)  # and it never moves
+        if sw.ctrl[3].parent != 2:
+            break
+    assert sw.ctrl[3].parent == 1  # the nearest it can reach that is not an end
+
+
+def test_the_max_keeps_its_parent_while_a_child_hangs_on_it():
+    # with a robot below it, a new parent could close a cycle: only a leaf re-attaches
+    sw = _held_max()
+    for _ in range(20):
+        sw.step()
+    c = sw.ctrl[3]
+    c._tuggers = [2]
+    msgs = {sn: m for sn, m in sw.outbox.items() if sn != 3}
+    rd = c._recall(sw.readings(3))
+    assert c._reattach(msgs, rd) == 1
+    c.children = [4]
+    assert c._reattach(msgs, rd) is None

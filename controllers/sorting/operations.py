@@ -1,6 +1,6 @@
-"""Insertion, deletion, navigation and the ``slots`` rule's jumps (SPEC §4.2), each agreed
-in a two-message handshake: a robot asks the partner of an operation, the partner accepts,
-and only then does the asker change its parent."""
+"""Insertion, deletion, navigation, and the ``slots`` rule's jumps and the max's re-attachment
+(SPEC §4.2), each agreed in a two-message handshake: a robot asks the partner of an
+operation, the partner accepts, and only then does the asker change its parent."""
 
 from __future__ import annotations
 
@@ -15,6 +15,7 @@ from controllers.messages import (
     NAV_MAX,
     NAV_MIN,
     NONE,
+    REATTACH,
     SIBLING_OPS,
     Message,
 )
@@ -132,6 +133,9 @@ class Operations:
         pm = self._peer(self.parent, msgs)
         out: list[tuple[int, int]] = []
         if self.slots and strict:
+            target = self._reattach(msgs, rd)
+            if target is not None:
+                return [(REATTACH, target)]
             target = self._jump(msgs, rd, pm)
             if target is not None:
                 out.append((JUMP, target))
@@ -192,6 +196,9 @@ class Operations:
         return held[0]  # sight stays off until this request is over
 
     def _valid(self, op: int, target: int, msgs: dict[int, Message], rd: Readings) -> bool:
+        if op == REATTACH:
+            m = self._fresh(target)
+            return m is not None and m.go and self._in_reach(target, rd)
         if op == JUMP:  # still off the path, and the target still a path robot below me
             m = self._fresh(target)
             return (
@@ -209,6 +216,8 @@ class Operations:
             return False
         if not self._in_reach(m.sn, rd):
             return False
+        if m.request_op == REATTACH:  # the asker is a leaf: it cannot be above me
+            return True
         if m.request_op in SIBLING_OPS:
             return self.parent != NONE and m.parent == self.parent
         if m.request_op == JUMP:  # I am on the path, the requester is not and is above me
@@ -274,3 +283,35 @@ class Operations:
         if parent_ok and pm.succ_key is not None and self.key < pm.succ_key:
             return None  # I am where I belong: between my parent and its successor
         return best.sn
+
+    def _reattach(self, msgs: dict[int, Message], rd: Readings) -> int | None:
+        """The max holds still (SPEC §4.3); when it holds its parent back, it takes the
+        nearest other robot it can reach as parent instead.
+
+        Otherwise its parent could never go farther than one link from a robot that never
+        moves: behind an obstacle from its slot, it stayed there. The sort puts it back
+        beside the max once it is out. Only a leaf re-attaches: with nobody below it, no
+        choice of parent can close a cycle. Nobody is below me when no message names me
+        as parent and I accepted no request lately (a child's message may be on its way).
+        """
+        if self.key != self.gmax or self.parent == NONE or self.parent not in self._tuggers:
+            return None
+        if self.children or self.round - self._accepted_at <= self.opts.jump_lock:
+            return None
+        if any(m.parent == self.sn for m, _ in self.heard.values()):
+            return None
+        best: tuple[float, int] | None = None
+        for sn, m in msgs.items():
+            if (
+                sn == self.parent
+                or not (m.go and m.root == self.root)
+                or m.stale
+                or m.requesting
+                or m.parent == NONE
+                or not self._in_reach(sn, rd)
+            ):
+                continue
+            d = math.hypot(*rd.neighbours[sn])
+            if best is None or d < best[0]:
+                best = (d, sn)
+        return best[1] if best is not None else None
