@@ -33,13 +33,11 @@ class Motion:
             # a robot that chose me as parent while my go was on its way to it is my child
             # before its message says so, over a slow bus: hold still until I hear it
             return (0.0, 0.0), keep
-        tuggers = [sn for sn in self._tuggers if sn in ids]
-        end = self.parent == NONE or self.key == self.gmax
-        if end:
-            # the min and the max hold still once the tree goes (SPEC §4.3), tugged or not
+        if self.anchored:  # the min and the max hold still (SPEC §4.3), tugged or not
             return (0.0, 0.0), keep
+        tuggers = [sn for sn in self._tuggers if sn in ids]
         pp = nb.get(self.parent)
-        if pp is None and not end:
+        if pp is None:
             return (0.0, 0.0), keep
         target = self.approach
         if tuggers:  # a tree neighbour is held back by our edge: go its way
