@@ -15,13 +15,13 @@ import math
 from dataclasses import dataclass
 
 from controllers.params import RobotParams
-from controllers.readings import Readings, Vec
+from controllers.readings import Readings, Segment, Vec
 
 BEHIND = 0.15  # an aim is behind a wall when the straight way to it passes this near one
 
 
-def _nearest_wall_point(readings: Readings) -> tuple[Vec, float] | None:
-    best: tuple[Vec, float] | None = None
+def _nearest_wall_point(readings: Readings) -> tuple[Vec, float, Segment] | None:
+    best: tuple[Vec, float, Segment] | None = None
     for seg in readings.walls:
         (ax, ay), (bx, by) = seg.a, seg.b
         dx, dy = bx - ax, by - ay
@@ -30,11 +30,35 @@ def _nearest_wall_point(readings: Readings) -> tuple[Vec, float] | None:
         px, py = ax + t * dx, ay + t * dy
         d = math.hypot(px, py)
         if best is None or d < best[1]:
-            best = ((px, py), d)
+            best = ((px, py), d, seg)
     return best
 
 
-def _ray_hits_wall(aim: Vec, readings: Readings, clearance: float, reach: float) -> bool:
+def _side_toward(aim: Vec, wall: tuple[Vec, float, Segment], reach: float) -> float:
+    """The side to follow the wall by: the way round its nearer end, ``me -> end -> aim``.
+
+    An end sensed inside my range is a corner I can turn; one at the edge of my range is
+    only where my sensing stops, and the boundary goes on beyond it. Without a corner in
+    sight this is the tangent that turns me toward the aim, Bug2's own choice; with one,
+    it is the short way round, which for a robot held on a tether can be the only way.
+    """
+    (wx, wy), _, seg = wall
+    along = (wy, -wx)  # the tangent that side +1 follows
+    best, side = math.inf, 1.0
+    for end in (seg.a, seg.b):
+        ex, ey = end
+        to_end = math.hypot(ex, ey)
+        known = to_end < reach - 1e-3
+        cost = (to_end if known else reach) + math.hypot(aim[0] - ex, aim[1] - ey)
+        if not known:
+            cost += reach  # the boundary goes on out of sight
+        s = 1.0 if along[0] * (ex - wx) + along[1] * (ey - wy) >= 0 else -1.0
+        if cost < best:
+            best, side = cost, s
+    return side
+
+
+def ray_hits_wall(aim: Vec, readings: Readings, clearance: float, reach: float) -> bool:
     """Whether the straight way toward ``aim`` (as far as ``reach``) passes within
     ``clearance`` of a sensed boundary."""
     length = min(math.hypot(*aim), reach)
@@ -65,8 +89,22 @@ class BoundaryFollower:
     waited: int = 0
     rounds: int = 0
 
-    def step(self, aim: Vec, readings: Readings, params: RobotParams) -> Vec | None:
-        """The step to take instead of the goal step, or None to go on as usual."""
+    def step(
+        self,
+        aim: Vec,
+        readings: Readings,
+        params: RobotParams,
+        tether: bool = False,
+        held: bool = False,
+    ) -> Vec | None:
+        """The step to take instead of the goal step, or None to go on as usual.
+
+        ``tether``: the aim is a tree neighbour I must come after (it is held back by our
+        edge): I go round the wall between us at once, and leave the wall only when I
+        see it, not when I am nearer it, because the way round can lead away before it
+        leads back. ``held``: my last step was cut by a tree edge; while a neighbour
+        goes round a wall to me, that time does not count against ``longest``.
+        """
         dist = math.hypot(*aim)
         wall = _nearest_wall_point(readings)
         if not self.active:
@@ -75,28 +113,27 @@ class BoundaryFollower:
             else:
                 self.waited += 1
             near = wall is not None and wall[1] < self.keep + params.hardware.speed
-            if not (near and self.waited >= self.patience and dist > 1.0):
+            patient = tether or self.waited >= self.patience
+            if not (near and patient and dist > 1.0):
                 return None
-            if not _ray_hits_wall(aim, readings, BEHIND, params.hardware.sense_range):
+            if not ray_hits_wall(aim, readings, BEHIND, params.hardware.sense_range):
                 # the straight way crosses no wall (it may run beside one: a line along a
                 # wall): it is robots that hold me up
                 return None
-            (wx, wy), _ = wall
-            # follow with the boundary on the side that turns me toward the aim
-            along = (wy, -wx)  # the tangent that side +1 follows
-            self.side = 1.0 if along[0] * aim[0] + along[1] * aim[1] >= 0 else -1.0
+            self.side = _side_toward(aim, wall, params.hardware.sense_range)
             self.active, self.hit, self.rounds = True, dist, 0
-        self.rounds += 1
-        clear = not _ray_hits_wall(
+        self.rounds += 0 if held else 1
+        clear = not ray_hits_wall(
             aim, readings, params.hardware.radius + 0.3, params.hardware.sense_range
         )
-        if (dist < self.hit - self.progress and clear) or self.rounds > self.longest:
+        nearer = tether or dist < self.hit - self.progress
+        if (nearer and clear) or self.rounds > self.longest:
             self.active, self.best, self.waited = False, dist, 0
             return None
         if wall is None:  # lost the boundary (rounded a corner): turn back toward it
             self.active, self.best, self.waited = False, dist, 0
             return None
-        (wx, wy), d = wall
+        (wx, wy), d, _ = wall
         if d < 1e-9:
             return None
         nx, ny = -wx / d, -wy / d  # from the wall toward me
@@ -109,7 +146,7 @@ class BoundaryFollower:
         for k in range(13):
             h = heading - self.side * math.radians(15 * k)
             ahead = (look * math.cos(h), look * math.sin(h))
-            if not _ray_hits_wall(ahead, readings, 0.8 * self.keep, look):
+            if not ray_hits_wall(ahead, readings, 0.8 * self.keep, look):
                 heading = h
                 break
         return (

@@ -59,6 +59,8 @@ class Message:
     to_min: Vec | None = None  # vector to the min along the primary tree (None: unknown)
     to_max: Vec | None = None  # vector to the max along the path (None: unknown)
     length: int = 0  # robots on the main path, passed back from the max (0: not known)
-    # ``slots`` rule: the tree neighbour whose edge held my step back last round; it comes
+    # ``slots`` rule: the tree neighbours whose edges held my step back last round; they come
     # my way, so that a chain can follow a robot out of a pocket instead of pinning it
-    tug: int = NONE
+    tug: tuple[int, ...] = ()
+    follows: int = NONE  # the tugger I go after this round
+    need: float = 0.0  # how far my own goal is: the farther of two tuggers is followed

@@ -49,13 +49,25 @@ class Robot:
         self.escaping = 0  # rounds left in escape mode
         # slots rule: behind a concave obstacle, follow its boundary (controllers/bug.py)
         self.follower = BoundaryFollower() if params.sorting.rule == "slots" else None
+        self._following = NONE
 
     def step(self, inbox: list[Message], readings: Readings) -> Command:
         d = self.brain.step(inbox, readings)
         p = self.params
         goal = d.goal_step
+        if self.follower is not None and self.brain.following != self._following:
+            # a new aim (a tugger's way, or back to my own goal): the side I follow a wall
+            # by was chosen for the old one
+            self._following = self.brain.following
+            self.follower = BoundaryFollower()
         if self.follower is not None and readings.walls:
-            around = self.follower.step(self.brain.aim, readings, p)
+            around = self.follower.step(
+                self.brain.aim,
+                readings,
+                p,
+                tether=self.brain.following != NONE,
+                held=bool(self.brain.held_by) and self.brain.followed,
+            )
             if around is not None:
                 goal = around
         elif self.follower is not None:
@@ -80,7 +92,7 @@ class Robot:
         step = limit_step(f.step, d.keep, p.safe_link, p.hardware.speed)
         # who held me back, from the step I wanted: a pull-back below would hide it, and a
         # robot following a boundary would then step out and back for ever, untugged
-        held_by = _holder(f.step, step, d, p) if slots else NONE
+        held_by = _holders(f.step, step, d, p) if slots else ()
         if step == (0.0, 0.0) and not self.brain.anchored:
             back = pull_back(list(d.keep), p.safe_link, p.hardware.speed)
             if back is not None:  # a stretched edge: step back toward it, avoiding as ever
@@ -91,7 +103,10 @@ class Robot:
         # within a disc of its aim, a robot is as good as there: escaping would only take
         # it away and back, over and over (slots rule; the paper's rule is unchanged)
         near = slots and to_aim < 2 * p.hardware.radius
-        if want > 0.05 and got < 0.1 * want and not (near or creeping):
+        # a robot held back by a tree edge is waiting for its neighbour, not jammed: an
+        # escape would only lead it away from where the neighbour is coming
+        held = bool(held_by)
+        if want > 0.05 and got < 0.1 * want and not (near or creeping or held):
             self.stuck += 1
             if self.stuck >= STUCK_ROUNDS and self.escape is not None:
                 self.escaping, self.stuck = ESCAPE_ROUNDS, 0
@@ -102,14 +117,14 @@ class Robot:
         return Command(self.brain.moved(step, held_by), step, f.waited)
 
 
-def _holder(wanted: Vec, got: Vec, d: Decision, p: RobotParams) -> int:
-    """The tree neighbour whose edge cut most of my step (NONE if none did)."""
+def _holders(wanted: Vec, got: Vec, d: Decision, p: RobotParams) -> tuple[int, ...]:
+    """The tree neighbours whose edge alone cuts my step to less than half: all of them,
+    since a robot held by two edges gets nowhere if only one comes its way."""
     w = math.hypot(*wanted)
     if w < 0.05 or math.hypot(*got) > 0.5 * w:
-        return NONE
-    worst, frac = NONE, 1.0
-    for sn, q in zip(d.keep_ids, d.keep, strict=True):
-        f = math.hypot(*limit_step(wanted, (q,), p.safe_link, p.hardware.speed)) / w
-        if f < frac - 1e-9:
-            worst, frac = sn, f
-    return worst if frac < 0.5 else NONE
+        return ()
+    return tuple(
+        sn
+        for sn, q in zip(d.keep_ids, d.keep, strict=True)
+        if math.hypot(*limit_step(wanted, (q,), p.safe_link, p.hardware.speed)) < 0.5 * w
+    )

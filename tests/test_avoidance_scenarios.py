@@ -180,10 +180,28 @@ def test_a_robot_behind_an_obstacle_is_not_pinned_by_the_max():
         "robots": {"count": 30},
         "obstacles": [{"polygon": [[48, 30], [52, 30], [52, 70], [48, 70]]}],
     }
-    s = sc.from_dict(doc, source="bar.yaml").with_overrides(seed=5)
+    _forms_with_the_ends_still(sc.from_dict(doc, source="bar.yaml").with_overrides(seed=5))
+
+
+def _forms_with_the_ends_still(s: sc.Scenario) -> dict:
+    """Run ``s``; from true positions, a straight sorted line between ends that never
+    moved, with no contact."""
     start = Simulation(s).positions_by_id()
     r = run(s).to_dict()
     _no_contact(r)
     why = straight_sorted_line(r)
     assert not why, why
     assert r["line"]["formed"] and ends_moved(r, start) < 1e-6
+    return r
+
+
+def test_the_robot_in_the_papers_u_trap_climbs_out_and_takes_its_place():
+    # the paper's Fig. 14: one robot inside a U that opens away from the line. Its two
+    # path neighbours below the U must go round the U's floor and up an arm for it to
+    # climb out: they followed its tug straight at it, into the floor, and it stayed
+    # inside for good (and still does with robots on both sides of the order inside:
+    # see the README)
+    s = sc.load("scenarios/obstacle-u-trap-one.yaml")
+    r = _forms_with_the_ends_still(s)
+    final = np.array([[x["x"], x["y"]] for x in r["robots"]])
+    assert obstacles.clearance_ok(final, s, 0.0).all()

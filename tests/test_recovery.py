@@ -60,3 +60,20 @@ def test_newcomer_joins_the_nearest_robot_that_goes():
         swarm.step()
     assert swarm.parents()[9] == 3 and swarm.ctrl[9].go
     assert all(c.epoch == 0 for c in swarm.ctrl.values())
+
+
+def test_an_orphan_is_not_kept_on_by_the_last_word_of_its_gone_parent():
+    # 2 hears the root directly; 1's last message names the root as its parent, and the
+    # root's seq runs on. Read through that message, 2 believed itself on the tree until
+    # it forgot 1 (neighbour_timeout), and meanwhile nothing kept it in range of the rest
+    swarm = HandSwarm(ROBOTS, PARENTS)
+    for _ in range(5):
+        swarm.step()
+    _remove(swarm, 1)
+    opts = swarm.params.sorting
+    soon = opts.stale_rounds + opts.fresh_rounds + 5
+    assert soon < opts.neighbour_timeout
+    for _ in range(soon):
+        swarm.step()
+    assert swarm.parents()[2] in (0, 4)
+    assert is_one_tree(swarm.parents())

@@ -1,5 +1,6 @@
-"""The slots rule's motion aids, each driven by hand: the tug, the hold after go, and
-creeping straight into a tight place."""
+"""The slots rule's motion aids, each driven by hand: the tug (who follows whom, for how
+long, and the room left on the edge), the hold after go, creeping straight into a tight
+place, keeping cut-off neighbours in range, and which way a wall is followed."""
 
 import dataclasses
 import math
@@ -7,10 +8,11 @@ import math
 import numpy as np
 from harness import HandSwarm
 
+from controllers.bug import BoundaryFollower
 from controllers.fgm import FollowTheGap
 from controllers.params import RobotParams
-from controllers.readings import Readings
-from controllers.sorting import GO_HOLD, TUG_SLACK
+from controllers.readings import Readings, Segment
+from controllers.sorting import FOLLOW_GIVE, GO_HOLD, TUG_MEMORY, TUG_SLACK
 
 SLOTS = RobotParams.of(rule="slots")
 
@@ -34,10 +36,69 @@ def test_a_tugged_robot_goes_toward_its_tugger():
     plain = sw.decisions[1].goal_step
     assert _cos(plain, to_max) < 0.98  # on its own it heads for its slot
     assert math.hypot(*to_max) > sw.params.safe_link - TUG_SLACK
-    sw.outbox[2] = dataclasses.replace(sw.outbox[2], tug=1)  # the max: "you hold me back"
+    # the max: "you hold me back, and I have farther to go than you"
+    sw.outbox[2] = dataclasses.replace(sw.outbox[2], tug=(1,), need=50.0)
     sw.step()
     tugged = sw.decisions[1].goal_step
     assert _cos(tugged, to_max) > 0.999 and math.hypot(*tugged) > 0.5
+
+
+def test_of_two_robots_that_hold_each_other_back_the_one_with_farther_to_go_leads():
+    # both say "you hold me back": followed both ways, they would swap every round (a tug
+    # of war that kept a robot in a U for good); only the one with farther to go leads
+    sw = _path_of_three()
+    to_max = (24.0 - 2.0, 0.0 + 6.0)
+    mine = sw.ctrl[1].need
+    assert mine > 1.0
+    sw.outbox[2] = dataclasses.replace(sw.outbox[2], tug=(1,), need=mine / 2)
+    sw.step()
+    assert _cos(sw.decisions[1].goal_step, to_max) < 0.98  # its own way
+    sw.outbox[2] = dataclasses.replace(sw.outbox[2], tug=(1,), need=mine * 2)
+    sw.step()
+    assert _cos(sw.decisions[1].goal_step, to_max) > 0.999  # the tugger's way
+
+
+def test_a_tug_from_behind_a_wall_is_followed_until_it_is_old():
+    # a tug is heard once. In the open it is followed that round only; with a wall across
+    # the straight way to the tugger, on for TUG_MEMORY rounds, then back to its own way
+    sw = _path_of_three()
+    to_max = (24.0 - 2.0, 0.0 + 6.0)
+    sw.outbox[2] = dataclasses.replace(sw.outbox[2], tug=(1,), need=50.0)
+    sw.step()
+    assert _cos(sw.decisions[1].goal_step, to_max) > 0.999
+    sw.step()
+    assert _cos(sw.decisions[1].goal_step, to_max) < 0.98
+    # a wall 1.5 away, across the way to the max
+    ux, uy = to_max[0] / math.hypot(*to_max), to_max[1] / math.hypot(*to_max)
+    cx, cy = 1.5 * ux, 1.5 * uy
+    wall = (Segment((cx - 2 * uy, cy + 2 * ux), (cx + 2 * uy, cy - 2 * ux)),)
+    plain = sw.readings
+
+    def walled(sn):
+        rd = plain(sn)
+        return Readings(rd.neighbours, rd.discs, wall) if sn == 1 else rd
+
+    sw.readings = walled
+    sw.outbox[2] = dataclasses.replace(sw.outbox[2], tug=(1,), need=50.0)
+    for _ in range(TUG_MEMORY):
+        sw.step()
+        assert sw.ctrl[1].following == 2
+        assert _cos(sw.decisions[1].goal_step, to_max) > 0.999
+    for _ in range(2):
+        sw.step()
+    assert sw.ctrl[1].following == -1
+
+
+def test_room_is_left_on_the_edge_to_a_robot_going_round_a_wall_to_me():
+    sw = _path_of_three()
+    d = sw.decisions[2]
+    slack = dict(zip(d.keep_ids, (k[2] for k in d.keep), strict=True))
+    assert slack[1] == 0.0
+    sw.outbox[1] = dataclasses.replace(sw.outbox[1], follows=2)
+    sw.step()
+    d = sw.decisions[2]
+    slack = dict(zip(d.keep_ids, (k[2] for k in d.keep), strict=True))
+    assert slack[1] == FOLLOW_GIVE
 
 
 def test_the_ends_hold_still_even_when_tugged():
@@ -45,10 +106,10 @@ def test_the_ends_hold_still_even_when_tugged():
     assert sw.decisions[0].goal_step == (0.0, 0.0)
     assert sw.decisions[2].goal_step == (0.0, 0.0)
     # 1 tells both ends it is held back by them: they still do not move (SPEC §4.3)
-    sw.outbox[1] = dataclasses.replace(sw.outbox[1], tug=2)
+    sw.outbox[1] = dataclasses.replace(sw.outbox[1], tug=(2,))
     sw.step()
     assert sw.decisions[2].goal_step == (0.0, 0.0)
-    sw.outbox[1] = dataclasses.replace(sw.outbox[1], tug=0)
+    sw.outbox[1] = dataclasses.replace(sw.outbox[1], tug=(0,))
     sw.step()
     assert sw.decisions[0].goal_step == (0.0, 0.0)
 
@@ -94,7 +155,7 @@ def test_the_max_takes_another_parent_when_it_holds_its_parent_back():
         sw.step()
     assert sw.ctrl[3].parent == 2  # untugged, it keeps its parent
     for _ in range(30):
-        sw.outbox[2] = dataclasses.replace(sw.outbox[2], tug=3)
+        sw.outbox[2] = dataclasses.replace(sw.outbox[2], tug=(3,))
         sw.step()
         assert sw.decisions[3].goal_step == (0.0, 0.0)  # and it never moves
         if sw.ctrl[3].parent != 2:
@@ -114,3 +175,40 @@ def test_the_max_keeps_its_parent_while_a_child_hangs_on_it():
     assert c._reattach(msgs, rd) == 1
     c.children = [4]
     assert c._reattach(msgs, rd) is None
+
+
+def test_a_neighbour_cut_off_from_the_root_is_kept_in_range():
+    # 3 hangs from 2 and, as far as 1 can tell, has heard nothing from the root for long
+    # (its seq stands still): its parent may be gone, and no tree edge of 1's keeps it;
+    # the swarm once walked away from such a subtree before it could re-attach
+    robots = {0: (0.0, (0.0, 0.0)), 1: (1.0, (10.0, 0.0)), 2: (2.0, (20.0, 0.0))}
+    robots[3] = (3.0, (12.0, 8.0))
+    sw = HandSwarm(robots, {0: -1, 1: 0, 2: 1, 3: 2}, SLOTS)
+    for _ in range(30):
+        sw.step()
+    assert 3 not in sw.decisions[1].keep_ids
+    lag = sw.ctrl[1].seq - sw.params.sorting.seq_margin - 1
+    sw.outbox[3] = dataclasses.replace(sw.outbox[3], seq=lag)
+    sw.step()
+    assert 3 in sw.decisions[1].keep_ids
+
+
+def _follow(walls: tuple[Segment, ...], aim: tuple[float, float]) -> tuple[float, float]:
+    f = BoundaryFollower()
+    step = f.step(aim, Readings({}, walls=walls), RobotParams(), tether=True)
+    assert step is not None and f.active
+    return step
+
+
+def test_a_wall_is_followed_round_its_nearer_end_when_that_end_is_in_sight():
+    # a wall 1 above me from x = -3 (its end, in sight) to the edge of my sensing at the
+    # right; the aim is beyond it, a little to the right. Bug2's tangent rule turns right,
+    # where the wall goes on out of sight; round the end in sight is the short way, and
+    # for a robot on a tether the only one
+    reach = RobotParams().hardware.sense_range
+    right = math.sqrt(reach**2 - 1.0)
+    wall = (Segment((-3.0, 1.0), (right, 1.0)),)
+    assert _follow(wall, (1.0, 20.0))[0] < 0
+    # with no end in sight, it is the tangent toward the aim
+    wall = (Segment((-right, 1.0), (right, 1.0)),)
+    assert _follow(wall, (1.0, 20.0))[0] > 0

@@ -5,6 +5,13 @@ with only its inbox and its own sensor readings. Everything else it knows, it wa
 """
 
 from controllers.sorting.controller import Decision, SortingController
-from controllers.sorting.motion import GO_HOLD, TUG_SLACK
+from controllers.sorting.motion import FOLLOW_GIVE, GO_HOLD, TUG_MEMORY, TUG_SLACK
 
-__all__ = ["GO_HOLD", "TUG_SLACK", "Decision", "SortingController"]
+__all__ = [
+    "FOLLOW_GIVE",
+    "GO_HOLD",
+    "TUG_MEMORY",
+    "TUG_SLACK",
+    "Decision",
+    "SortingController",
+]

@@ -99,8 +99,14 @@ class SortingController(Election, Trees, Operations, Recovery, Motion):
         self._lane_side = 0.0
         self._off_path = 0  # rounds in a row off the main path
         self._accepted_at = -100  # round I last accepted a request
-        self.held_by = NONE  # the tree neighbour whose edge cut my last step (tug)
+        self.held_by: tuple[int, ...] = ()  # the tree neighbours whose edge cut my step (tug)
         self._tuggers: list[int] = []  # tree neighbours that told me I hold them back
+        # how far my own goal is: of two robots that hold each other back, the one with
+        # the farther to go is followed, and the other waits (no tug of war)
+        self.need = 0.0
+        self._tug: tuple[int, int] = (NONE, 0)  # whom I follow, and until which round
+        self.following = NONE  # the tugger my aim is this round (NONE: my own goal)
+        self.going_round = NONE  # the tugger I go round a wall to (it leaves me room)
         self._keep_ids: tuple[int, ...] = ()
         self._go_round: int | None = None  # the round I joined a tree that goes
         # experimental line-of-sight rule: on, and rounds an operation has been held up by it
@@ -113,14 +119,14 @@ class SortingController(Election, Trees, Operations, Recovery, Motion):
         edge to them is for the other end to shrink."""
         return self.go and (self.parent == NONE or self.key == self.gmax)
 
-    def moved(self, step: Vec, held_by: int = NONE) -> Message:
+    def moved(self, step: Vec, held_by: tuple[int, ...] = ()) -> Message:
         """My own commanded step this round, and the message that goes out after it.
 
         Remembered neighbours shift the other way. My vectors to the ends are corrected by
         the step too: a receiver adds them to where it senses me next round, after this
         step, so the chain along the path is exact instead of one round behind per hop.
         """
-        self.held_by = held_by if self.slots else NONE
+        self.held_by = held_by if self.slots else ()
         sx, sy = step
         if sx == 0.0 and sy == 0.0:
             return self._message()
@@ -153,6 +159,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion):
     def step(self, inbox: list[Message], readings: Readings) -> Decision:
         self.round += 1
         self.aim = ZERO  # where I am heading this round, own frame, not cut to one step
+        self.following = self.going_round = NONE
         readings = self._recall(readings)
         for m in inbox:
             self.heard[m.sn] = (m, self.round)
@@ -171,7 +178,10 @@ class SortingController(Election, Trees, Operations, Recovery, Motion):
             self._tuggers = [
                 sn
                 for sn, (m, t) in self.heard.items()
-                if m.tug == self.sn and t >= now - 1 and m.epoch == self.epoch
+                if self.sn in m.tug
+                and t >= now - 1
+                and m.epoch == self.epoch
+                and (m.need, m.key) > (self.need, self.key)
             ]
         if not self.go:
             self._elect(msgs, readings)
@@ -222,4 +232,6 @@ class SortingController(Election, Trees, Operations, Recovery, Motion):
             to_max=self.to_max if self.slots else None,
             length=self.length if self.slots else 0,
             tug=self.held_by,
+            need=self.need,
+            follows=self.going_round,
         )

@@ -7,12 +7,15 @@ from __future__ import annotations
 
 import math
 
+from controllers.bug import BEHIND, ray_hits_wall
 from controllers.messages import NONE
 from controllers.readings import Readings, Vec
 from controllers.slots import ZERO, beside_gap, slot, turn
 
 GO_HOLD = 4  # rounds a robot holds still after its tree goes (covers a bus delay of 3)
 TUG_SLACK = 3.0  # a tugged robot gives its tugger this much room inside the safe link
+FOLLOW_GIVE = 2.0  # room a robot leaves on its edge to a neighbour that follows it
+TUG_MEMORY = 20  # rounds a robot tugged from behind a wall goes on after the tug was heard
 
 
 class Motion:
@@ -27,45 +30,120 @@ class Motion:
             tree.add(self.accepted.child)
         tree.discard(NONE)
         speed = self.hw.speed
-        self._keep_ids = ids = tuple(sn for sn in tree if sn in nb)
-        keep = tuple((*nb[sn], self.age.get(sn, 0) * speed) for sn in ids)
+        ids = tuple(sn for sn in tree if sn in nb)
+        self._keep_ids = kept = ids + self._cut_off(nb, tree) if self.slots else ids
+        keep = tuple((*nb[sn], self.age.get(sn, 0) * speed + self._give(sn)) for sn in kept)
         if self.slots and self.round - self._go_round < GO_HOLD:
             # a robot that chose me as parent while my go was on its way to it is my child
             # before its message says so, over a slow bus: hold still until I hear it
             return (0.0, 0.0), keep
         if self.anchored:  # the min and the max hold still (SPEC §4.3), tugged or not
             return (0.0, 0.0), keep
-        tuggers = [sn for sn in self._tuggers if sn in ids]
         pp = nb.get(self.parent)
         if pp is None:
+            self.need = 0.0
             return (0.0, 0.0), keep
+        self.following = tugger = self._tugger(ids, rd)
+        self.going_round = NONE
+        own = self._own_goal(rd, pp, lanes=tugger == NONE)
         target = self.approach
-        if tuggers:  # a tree neighbour is held back by our edge: go its way
-            tx, ty = nb[max(tuggers, key=lambda sn: math.hypot(*nb[sn]))]
+        far = nb[target] if target != NONE and target in nb else own
+        self.need = 0.0 if far is None else math.hypot(*far)
+        if tugger == NONE and own is None:
+            return (0.0, 0.0), keep
+        gx, gy = own if own is not None else (0.0, 0.0)
+        if tugger != NONE:  # a tree neighbour is held back by our edge: go its way
+            tx, ty = nb[tugger]
             d = math.hypot(tx, ty)
-            near = self.p.safe_link - TUG_SLACK
-            f = max(0.0, d - near) / d if d > 1e-9 else 0.0
-            gx, gy = tx * f, ty * f
-        elif target != NONE and target in nb:
-            gx, gy = self._toward(target, rd)
-        elif self.on_path:
-            goal = self._slot_goal() if self.slots else None
-            if goal is not None:
-                gx, gy = self._by_lane(goal, rd)
+            if _behind_wall((tx, ty), rd, self.hw.sense_range):
+                # it is behind a wall: head for it, so that the boundary follower takes me
+                # round the wall its way, and ask it for room on our edge to do so
+                gx, gy = tx, ty
+                self.going_round = tugger
             else:
-                fp = nb.get(self.fparent)
-                if fp is None:
-                    return (0.0, 0.0), keep
-                gx, gy = (pp[0] + fp[0]) / 2, (pp[1] + fp[1]) / 2
-                if self.opts.goal_pairs > 1:
-                    gx, gy = self._wide_goal(rd, (gx, gy))
-        else:
-            gx, gy = self._waiting_point(pp, nb) if self.slots else self._beside_parent(pp, nb)
+                f = max(0.0, d - self._tug_near) / d if d > 1e-9 else 0.0
+                gx, gy = tx * f, ty * f
         self.aim = (gx, gy)
         n = math.hypot(gx, gy)
         if n > self.hw.speed:
             gx, gy = gx / n * self.hw.speed, gy / n * self.hw.speed
         return (gx, gy), keep
+
+    def _cut_off(self, nb: dict[int, Vec], tree: set[int]) -> tuple[int, ...]:
+        """Neighbours in reach that have heard nothing from the root for ``seq_margin``
+        rounds more than I have: their parent is gone, they wait to re-attach, and no
+        tree edge keeps them in range of the rest. I keep them in range until they do;
+        otherwise the swarm can walk away from them in the meantime."""
+        now, lag = self.round, self.seq - self.opts.seq_margin
+        reach = self.p.safe_link
+        return tuple(
+            sn
+            for sn, (m, t) in self.heard.items()
+            if t >= now - 1
+            and sn in nb
+            and sn not in tree
+            and m.go
+            and m.epoch == self.epoch
+            and m.root == self.root
+            and m.seq < lag
+            and math.hypot(*nb[sn]) <= reach
+        )
+
+    @property
+    def followed(self) -> bool:
+        """Whether a tree neighbour is going round a wall to me (it said so last round)."""
+        return any(self._give(sn) > 0 for sn in self._keep_ids)
+
+    def _give(self, sn: int) -> float:
+        """Room kept on my edge to a tree neighbour that follows me: at the edge's full
+        length it could not step along a wall between us without lengthening it, and we
+        would both wait for ever."""
+        mt = self.heard.get(sn)
+        if mt is None or mt[1] < self.round - 1 or mt[0].follows != self.sn:
+            return 0.0
+        return FOLLOW_GIVE
+
+    @property
+    def _tug_near(self) -> float:
+        return self.p.safe_link - TUG_SLACK
+
+    def _tugger(self, ids: tuple[int, ...], rd: Readings) -> int:
+        """The tree neighbour I follow: the farthest that says I hold it back; and one
+        behind a wall from me, for ``TUG_MEMORY`` rounds after its word or until I see
+        it. Going round a wall takes me away from it before it brings me nearer: a tug
+        that lasted only while heard would hand me round one step at a time, each
+        undone as soon as the tugger took it."""
+        nb = rd.neighbours
+        now = self.round
+        live = [sn for sn in self._tuggers if sn in ids]
+        if live:
+            self._tug = (max(live, key=lambda sn: math.hypot(*nb[sn])), now + TUG_MEMORY)
+        sn, until = self._tug
+        if sn == NONE or now > until or sn not in ids:
+            return NONE
+        seen = not _behind_wall(nb[sn], rd, self.hw.sense_range)
+        if not live and seen:
+            self._tug = (NONE, 0)
+            return NONE
+        return sn
+
+    def _own_goal(self, rd: Readings, pp: Vec, lanes: bool) -> Vec | None:
+        """Where my own part of the sort takes me (before any tug); None: hold still.
+        ``lanes``: take the lane detour if the straight way makes no progress."""
+        nb = rd.neighbours
+        target = self.approach
+        if target != NONE and target in nb:
+            return self._toward(target, rd)
+        if self.on_path:
+            goal = self._slot_goal() if self.slots else None
+            if goal is not None:
+                return self._by_lane(goal, rd) if lanes else goal
+            fp = nb.get(self.fparent)
+            if fp is None:
+                return None
+            g = (pp[0] + fp[0]) / 2, (pp[1] + fp[1]) / 2
+            return self._wide_goal(rd, g) if self.opts.goal_pairs > 1 else g
+        return self._waiting_point(pp, nb) if self.slots else self._beside_parent(pp, nb)
 
     def _wide_goal(self, rd: Readings, near: Vec) -> Vec:
         """Mean of the midpoints of the path robots k hops before and after me, for every
@@ -135,7 +213,9 @@ class Motion:
             if plus != minus:  # a lane against a wall would be no lane at all
                 self._lane_side = -1.0 if plus else 1.0
             elif abs(across) < 0.5:
-                self._lane_side = self._freer_side((nx, ny), rd)
+                # on the line: keep to one side by the way I go (toward the max: +), so
+                # that two robots passing each other do not meet head on in one lane
+                self._lane_side = 1.0 if along < 0 else -1.0
             else:
                 self._lane_side = 1.0 if across > 0 else -1.0
         lane = self._lane_side * self.opts.lane
@@ -161,16 +241,6 @@ class Motion:
                 plus = plus or 0 < c < room
                 minus = minus or -room < c <= 0
         return plus, minus
-
-    def _freer_side(self, n: Vec, rd: Readings) -> float:
-        """+1 or -1 along ``n``: the side with fewer sensed discs and boundary points."""
-        score = 0.0
-        for x, y in rd.discs:
-            score += 1.0 if x * n[0] + y * n[1] > 0 else -1.0
-        for seg in rd.walls:
-            for x, y in (seg.a, seg.b):
-                score += 2.0 if x * n[0] + y * n[1] > 0 else -2.0
-        return -1.0 if score > 0 else 1.0
 
     def _waiting_point(self, pp: Vec, nb: dict[int, Vec]) -> Vec:
         """Slots rule: a branch robot between its parent and the parent's successor in key
@@ -251,3 +321,8 @@ class Motion:
             return (0.0, 0.0)
         d = math.hypot(*rel)
         return (rel[0] / d * self.hw.speed, rel[1] / d * self.hw.speed) if d > 1e-9 else (0.0, 0.0)
+
+
+def _behind_wall(to: Vec, rd: Readings, reach: float) -> bool:
+    """Whether a sensed boundary lies across the straight way ``to`` a neighbour."""
+    return bool(rd.walls) and ray_hits_wall(to, rd, BEHIND, reach)

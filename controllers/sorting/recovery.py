@@ -45,7 +45,9 @@ class Recovery:
         if self.parent == NONE:
             self.seq += 1
         else:
-            pm = msgs.get(self.parent)
+            # only a parent heard lately: the last word of one that is gone names its own
+            # parent, whom I may hear, and whose seq would make me think I am still on
+            pm = self._fresh(self.parent)
             if pm is not None:
                 self.seq = self._newest_seq(pm)
         if self.seq != self._fresh_seq:
