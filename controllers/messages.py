@@ -62,5 +62,5 @@ class Message:
     # ``slots`` rule: the tree neighbours whose edges held my step back last round; they come
     # my way, so that a chain can follow a robot out of a pocket instead of pinning it
     tug: tuple[int, ...] = ()
-    follows: int = NONE  # the tugger I go after this round
+    follows: int = NONE  # the tugger I go round a wall to this round: it leaves me room
     need: float = 0.0  # how far my own goal is: the farther of two tuggers is followed

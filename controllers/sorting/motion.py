@@ -44,7 +44,6 @@ class Motion:
             self.need = 0.0
             return (0.0, 0.0), keep
         self.following = tugger = self._tugger(ids, rd)
-        self.going_round = NONE
         own = self._own_goal(rd, pp, lanes=tugger == NONE)
         target = self.approach
         far = nb[target] if target != NONE and target in nb else own
@@ -61,7 +60,8 @@ class Motion:
                 gx, gy = tx, ty
                 self.going_round = tugger
             else:
-                f = max(0.0, d - self._tug_near) / d if d > 1e-9 else 0.0
+                near = self.p.safe_link - TUG_SLACK
+                f = max(0.0, d - near) / d if d > 1e-9 else 0.0
                 gx, gy = tx * f, ty * f
         self.aim = (gx, gy)
         n = math.hypot(gx, gy)
@@ -91,21 +91,19 @@ class Motion:
 
     @property
     def followed(self) -> bool:
-        """Whether a tree neighbour is going round a wall to me (it said so last round)."""
-        return any(self._give(sn) > 0 for sn in self._keep_ids)
+        """Whether a tree neighbour is going round a wall to me."""
+        return any(self._comes_round(sn) for sn in self._keep_ids)
+
+    def _comes_round(self, sn: int) -> bool:
+        """Whether ``sn`` said last round that it goes round a wall to me."""
+        mt = self.heard.get(sn)
+        return mt is not None and mt[1] >= self.round - 1 and mt[0].follows == self.sn
 
     def _give(self, sn: int) -> float:
-        """Room kept on my edge to a tree neighbour that follows me: at the edge's full
-        length it could not step along a wall between us without lengthening it, and we
+        """Room kept on my edge to a neighbour that comes round a wall to me: at the edge's
+        full length it could not step along the wall without lengthening the edge, and we
         would both wait for ever."""
-        mt = self.heard.get(sn)
-        if mt is None or mt[1] < self.round - 1 or mt[0].follows != self.sn:
-            return 0.0
-        return FOLLOW_GIVE
-
-    @property
-    def _tug_near(self) -> float:
-        return self.p.safe_link - TUG_SLACK
+        return FOLLOW_GIVE if self._comes_round(sn) else 0.0
 
     def _tugger(self, ids: tuple[int, ...], rd: Readings) -> int:
         """The tree neighbour I follow: the farthest that says I hold it back; and one
