@@ -81,6 +81,7 @@ class BoundaryFollower:
     patience: int = 8  # rounds without progress beside a wall before following it
     progress: float = 0.3  # what counts as progress toward the aim
     keep: float = 1.3  # distance kept from the boundary while following it
+    taut_keep: float = 0.9  # and while a tree edge holds me back: the rope's short way
     longest: int = 400  # rounds of following before giving up on it
     active: bool = False
     side: float = 1.0  # +1: boundary on my right, -1: on my left
@@ -88,6 +89,9 @@ class BoundaryFollower:
     best: float = math.inf
     waited: int = 0
     rounds: int = 0
+    turn_after: int = 10  # rounds held back by a tree edge before I follow the other way
+    taut_rounds: int = 0
+    turns: int = 0
 
     def step(
         self,
@@ -96,6 +100,8 @@ class BoundaryFollower:
         params: RobotParams,
         tether: bool = False,
         held: bool = False,
+        taut: bool = False,
+        may_turn: bool = False,
     ) -> Vec | None:
         """The step to take instead of the goal step, or None to go on as usual.
 
@@ -104,7 +110,13 @@ class BoundaryFollower:
         see it, not when I am nearer it, because the way round can lead away before it
         leads back. ``held``: my last step was cut by a tree edge; while a neighbour
         goes round a wall to me, that time does not count against ``longest``.
+        ``taut``: a tree edge cut my last step; I hug the wall, since a rope round a
+        corner is shortest along it, and one held at full length may have no room to spare.
+        ``may_turn``: held back round after round, I follow the wall the other way (a leaf
+        on its detour off the path, which hangs from a parent chosen for being near, not
+        for being on its way; a path robot's neighbours come round to it instead).
         """
+        keep = self.taut_keep if taut else self.keep
         dist = math.hypot(*aim)
         wall = _nearest_wall_point(readings)
         if not self.active:
@@ -123,6 +135,12 @@ class BoundaryFollower:
             self.side = _side_toward(aim, wall, params.hardware.sense_range)
             self.active, self.hit, self.rounds = True, dist, 0
         self.rounds += 0 if held else 1
+        # held back by a tree edge round after round: this way round is longer than the
+        # rope, so try the other; each turn waits twice as long as the last, so a robot
+        # held both ways does not swing to and fro
+        self.taut_rounds = self.taut_rounds + 1 if taut and may_turn else 0
+        if self.taut_rounds >= self.turn_after << self.turns:
+            self.side, self.taut_rounds, self.turns = -self.side, 0, self.turns + 1
         clear = not ray_hits_wall(
             aim, readings, params.hardware.radius + 0.3, params.hardware.sense_range
         )
@@ -138,15 +156,15 @@ class BoundaryFollower:
             return None
         nx, ny = -wx / d, -wy / d  # from the wall toward me
         tx, ty = -ny * self.side, nx * self.side  # along the wall
-        push = max(-1.0, min(1.0, self.keep - d))  # back to the kept distance
+        push = max(-1.0, min(1.0, keep - d))  # back to the kept distance
         sx, sy = tx + nx * push, ty + ny * push
         heading = math.atan2(sy, sx)
         # a wall ahead (an inner corner): turn away from the followed side until free
-        look = params.hardware.speed + self.keep
+        look = params.hardware.speed + keep
         for k in range(13):
             h = heading - self.side * math.radians(15 * k)
             ahead = (look * math.cos(h), look * math.sin(h))
-            if not ray_hits_wall(ahead, readings, 0.8 * self.keep, look):
+            if not ray_hits_wall(ahead, readings, 0.8 * keep, look):
                 heading = h
                 break
         return (

@@ -63,4 +63,7 @@ class Message:
     # my way, so that a chain can follow a robot out of a pocket instead of pinning it
     tug: tuple[int, ...] = ()
     follows: int = NONE  # the tugger I go round a wall to this round: it leaves me room
+    # the min holds me back from behind a wall: my children take my parent, and once a
+    # leaf I hang from another robot and go round on my own (slots rule, ``DETOUR``)
+    leaving: bool = False
     need: float = 0.0  # how far my own goal is: the farther of two tuggers is followed

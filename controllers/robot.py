@@ -67,6 +67,8 @@ class Robot:
                 p,
                 tether=self.brain.following != NONE,
                 held=bool(self.brain.held_by) and self.brain.followed,
+                taut=bool(self.brain.held_by),
+                may_turn=self.brain.detour > 0,
             )
             if around is not None:
                 goal = around
@@ -114,7 +116,8 @@ class Robot:
             self.stuck = 0
         if self.odometry is not None:
             self.odometry(step)
-        return Command(self.brain.moved(step, held_by), step, f.waited)
+        walled = self.follower is not None and self.follower.active
+        return Command(self.brain.moved(step, held_by, walled), step, f.waited)
 
 
 def _holders(wanted: Vec, got: Vec, d: Decision, p: RobotParams) -> tuple[int, ...]:

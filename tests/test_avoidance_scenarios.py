@@ -199,9 +199,19 @@ def test_the_robot_in_the_papers_u_trap_climbs_out_and_takes_its_place():
     # the paper's Fig. 14: one robot inside a U that opens away from the line. Its two
     # path neighbours below the U must go round the U's floor and up an arm for it to
     # climb out: they followed its tug straight at it, into the floor, and it stayed
-    # inside for good (and still does with robots on both sides of the order inside:
-    # see the README)
+    # inside for good
     s = sc.load("scenarios/obstacle-u-trap-one.yaml")
+    r = _forms_with_the_ends_still(s)
+    final = np.array([[x["x"], x["y"]] for x in r["robots"]])
+    assert obstacles.clearance_ok(final, s, 0.0).all()
+
+
+def test_the_robot_next_to_the_min_leaves_the_u_trap_off_the_path():
+    # Fig. 14 with the robot inside next to the min in key order: the min never moves,
+    # and the way out over an arm is farther from it than one link, so no rope of path
+    # robots can lead it out (it stayed inside for good). It leaves the path, goes round
+    # hanging from another robot, and rejoins beside the min
+    s = sc.load("scenarios/obstacle-u-trap-next-to-min.yaml")
     r = _forms_with_the_ends_still(s)
     final = np.array([[x["x"], x["y"]] for x in r["robots"]])
     assert obstacles.clearance_ok(final, s, 0.0).all()

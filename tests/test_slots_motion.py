@@ -68,17 +68,7 @@ def test_a_tug_from_behind_a_wall_is_followed_until_it_is_old():
     assert _cos(sw.decisions[1].goal_step, to_max) > 0.999
     sw.step()
     assert _cos(sw.decisions[1].goal_step, to_max) < 0.98
-    # a wall 1.5 away, across the way to the max
-    ux, uy = to_max[0] / math.hypot(*to_max), to_max[1] / math.hypot(*to_max)
-    cx, cy = 1.5 * ux, 1.5 * uy
-    wall = (Segment((cx - 2 * uy, cy + 2 * ux), (cx + 2 * uy, cy - 2 * ux)),)
-    plain = sw.readings
-
-    def walled(sn):
-        rd = plain(sn)
-        return Readings(rd.neighbours, rd.discs, wall) if sn == 1 else rd
-
-    sw.readings = walled
+    sw.readings = _walled_toward_max(sw)  # a wall 1.5 away, across the way to the max
     sw.outbox[2] = dataclasses.replace(sw.outbox[2], tug=(1,), need=50.0)
     for _ in range(TUG_MEMORY):
         sw.step()
@@ -99,6 +89,45 @@ def test_room_is_left_on_the_edge_to_a_robot_going_round_a_wall_to_me():
     d = sw.decisions[2]
     slack = dict(zip(d.keep_ids, (k[2] for k in d.keep), strict=True))
     assert slack[1] == FOLLOW_GIVE
+    # a follower that another edge holds back cannot take the room: it would only shorten
+    # the rope it hangs on (a robot next to the min, which never moves)
+    sw.outbox[1] = dataclasses.replace(sw.outbox[1], follows=2, tug=(0,))
+    sw.step()
+    d = sw.decisions[2]
+    slack = dict(zip(d.keep_ids, (k[2] for k in d.keep), strict=True))
+    assert slack[1] == 0.0
+
+
+def test_a_follower_never_has_farther_to_go_than_its_tugger():
+    # going the tugger's way takes a robot from its own goal: were its need its own
+    # distance, it would soon outbid the tugger, turn back, and follow again, by turns.
+    # Behind a wall a tug is followed on after the tugger's need has fallen below mine
+    sw = _path_of_three()
+    sw.readings = _walled_toward_max(sw)
+    sw.outbox[2] = dataclasses.replace(sw.outbox[2], tug=(1,), need=50.0)
+    sw.step()
+    for _ in range(3):
+        sw.outbox[2] = dataclasses.replace(sw.outbox[2], tug=(), need=0.5)
+        sw.step()
+        c = sw.ctrl[1]
+        assert c.following == 2
+        assert math.hypot(*c._own_goal(c._recall(sw.readings(1)), (0, 0), False)) > 1.0
+        assert (c.need, c.key) < (0.5, sw.outbox[2].key)
+
+
+def _walled_toward_max(sw):
+    """Robot 1's readings with a wall 1.5 away across its straight way to the max."""
+    to_max = (24.0 - 2.0, 0.0 + 6.0)
+    ux, uy = to_max[0] / math.hypot(*to_max), to_max[1] / math.hypot(*to_max)
+    cx, cy = 1.5 * ux, 1.5 * uy
+    wall = (Segment((cx - 2 * uy, cy + 2 * ux), (cx + 2 * uy, cy - 2 * ux)),)
+    plain = sw.readings
+
+    def walled(sn):
+        rd = plain(sn)
+        return Readings(rd.neighbours, rd.discs, wall) if sn == 1 else rd
+
+    return walled
 
 
 def test_the_ends_hold_still_even_when_tugged():
@@ -212,3 +241,64 @@ def test_a_wall_is_followed_round_its_nearer_end_when_that_end_is_in_sight():
     # with no end in sight, it is the tangent toward the aim
     wall = (Segment((-right, 1.0), (right, 1.0)),)
     assert _follow(wall, (1.0, 20.0))[0] > 0
+
+
+def test_a_robot_held_by_an_edge_hugs_the_wall_it_follows():
+    # a wall 1.2 below me, followed to the right: loose, the kept distance (1.3) is about
+    # where I am; held back by a tree edge, I close in, since a rope round a wall is
+    # shortest along it
+    wall = (Segment((-4.0, -1.2), (4.0, -1.2)),)
+    rd, p = Readings({}, walls=wall), RobotParams()
+    loose, taut = BoundaryFollower(), BoundaryFollower()
+    a = loose.step((0.0, -20.0), rd, p, tether=True)
+    b = taut.step((0.0, -20.0), rd, p, tether=True, taut=True)
+    assert a is not None and b is not None and taut.keep > taut.taut_keep
+    assert b[1] < a[1] - 0.1  # toward the wall
+    assert b[1] < 0 <= a[1] + 0.1
+
+
+def test_a_follower_held_back_by_its_tether_turns_round():
+    # the way round a wall that a tree edge keeps cutting is longer than the rope: after
+    # turn_after rounds of that, the other way; the next turn takes twice as long. Only
+    # a robot that may turn does (a leaf on its detour)
+    wall = (Segment((-4.0, -1.2), (4.0, -1.2)),)
+    rd, p = Readings({}, walls=wall), RobotParams()
+    f = BoundaryFollower()
+    first = f.step((0.0, -20.0), rd, p, tether=True)
+    side = f.side
+    for _ in range(3 * f.turn_after):
+        f.step((0.0, -20.0), rd, p, tether=True, taut=True)
+    assert f.side == side
+    for _ in range(f.turn_after - 1):
+        f.step((0.0, -20.0), rd, p, tether=True, taut=True, may_turn=True)
+    assert f.side == side
+    turned = f.step((0.0, -20.0), rd, p, tether=True, taut=True, may_turn=True)
+    assert f.side == -side and turned[0] * first[0] < 0  # along the wall the other way
+    for _ in range(2 * f.turn_after - 1):
+        f.step((0.0, -20.0), rd, p, tether=True, taut=True, may_turn=True)
+    assert f.side == -side
+    f.step((0.0, -20.0), rd, p, tether=True, taut=True, may_turn=True)
+    assert f.side == side
+
+
+def test_a_lane_that_brought_me_no_nearer_is_not_taken_again():
+    # two robots on one side of the line, going opposite ways, both took the lane on
+    # their side and met head on in it, time after time (paper-60 seed 35); the next
+    # lane after one that brought no progress is on the other side
+    sw = _path_of_three()
+    c, opts = sw.ctrl[1], sw.params.sorting
+    rd = c._recall(sw.readings(1))
+    goal = (c._goal_est[0] + 4.0, c._goal_est[1])  # 4 along the line, off it to one side
+    c._lane_from = math.inf  # standing still by hand, it took lanes already
+
+    def new_lane(goal):
+        c._lane_rounds, c._lane_wait = 0, opts.lane_patience
+        c._by_lane(goal, rd)
+        return c._lane_side
+
+    first = new_lane(goal)
+    assert first != 0.0
+    assert new_lane(goal) == -first  # no nearer: the other side
+    # one that brought me nearer: the side I am on, as ever
+    nearer = (goal[0] - 2 * opts.lane_progress, goal[1])
+    assert new_lane(nearer) == first

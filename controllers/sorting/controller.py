@@ -17,6 +17,7 @@ from controllers.messages import NONE, Key, Message
 from controllers.params import RobotParams
 from controllers.readings import Readings, Vec
 from controllers.slots import ZERO, turn
+from controllers.sorting.detour import Detour
 from controllers.sorting.election import Election
 from controllers.sorting.motion import Motion
 from controllers.sorting.operations import Operations, _Accepted, _Request
@@ -34,9 +35,9 @@ class Decision:
     keep_ids: tuple[int, ...] = ()  # the serial number of each kept neighbour
 
 
-class SortingController(Election, Trees, Operations, Recovery, Motion):
+class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
     """One robot's sort, one phase per mixin: election, trees, operations and handshake,
-    recovery, motion (one file each in this package)."""
+    recovery, motion, and the detour off the path (one file each in this package)."""
 
     def __init__(
         self, sn: int, value: float, params: RobotParams, rng: np.random.Generator
@@ -95,6 +96,9 @@ class SortingController(Election, Trees, Operations, Recovery, Motion):
         self._goal_est: Vec | None = None  # my slot, filtered over rounds (own frame)
         self._lane_best = math.inf  # nearest I have come to my slot lately
         self._lane_wait = 0  # rounds without getting nearer
+        self._lane_from = math.inf  # how far my slot was when I last took a lane
+        self._lane_prev = 0.0  # and the side I took
+        self._lane_other = False  # that lane brought me no nearer: take the other one
         self._lane_rounds = 0  # rounds left in the lane beside the line
         self._lane_side = 0.0
         self._off_path = 0  # rounds in a row off the main path
@@ -108,6 +112,10 @@ class SortingController(Election, Trees, Operations, Recovery, Motion):
         self.following = NONE  # the tugger my aim is this round (NONE: my own goal)
         self.going_round = NONE  # the tugger I go round a wall to (it leaves me room)
         self._keep_ids: tuple[int, ...] = ()
+        # a robot the min holds back from behind a wall leaves the path (operations.py)
+        self._pinned = 0  # rounds in a row the min's edge cut my step beside a wall
+        self.leaving = 0  # rounds left asking my children to take my parent (0: not)
+        self.detour = 0  # rounds left on my own way round, hanging from a new parent
         self._go_round: int | None = None  # the round I joined a tree that goes
         # experimental line-of-sight rule: on, and rounds an operation has been held up by it
         self._sight = self.opts.line_of_sight
@@ -119,7 +127,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion):
         edge to them is for the other end to shrink."""
         return self.go and (self.parent == NONE or self.key == self.gmax)
 
-    def moved(self, step: Vec, held_by: tuple[int, ...] = ()) -> Message:
+    def moved(self, step: Vec, held_by: tuple[int, ...] = (), walled: bool = False) -> Message:
         """My own commanded step this round, and the message that goes out after it.
 
         Remembered neighbours shift the other way. My vectors to the ends are corrected by
@@ -127,6 +135,8 @@ class SortingController(Election, Trees, Operations, Recovery, Motion):
         step, so the chain along the path is exact instead of one round behind per hop.
         """
         self.held_by = held_by if self.slots else ()
+        if self.slots:
+            self._pin(walled)
         sx, sy = step
         if sx == 0.0 and sy == 0.0:
             return self._message()
@@ -234,4 +244,5 @@ class SortingController(Election, Trees, Operations, Recovery, Motion):
             tug=self.held_by,
             need=self.need,
             follows=self.going_round,
+            leaving=self.leaving > 0,
         )

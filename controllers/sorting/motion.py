@@ -1,7 +1,8 @@
 """Where a robot goes each round (SPEC §4.3): a path robot to the midpoint of its path
 neighbours (the paper's rule) or to its slot on the min-max segment (``slots``), a branch
-robot beside the place it will be inserted, a held-back robot's tree neighbour toward it;
-and the tree edges its step must keep."""
+robot beside the place it will be inserted, a held-back robot's tree neighbour toward it,
+a robot on its detour off the path (``detour.py``) to its slot; and the tree edges its
+step must keep."""
 
 from __future__ import annotations
 
@@ -48,6 +49,12 @@ class Motion:
         target = self.approach
         far = nb[target] if target != NONE and target in nb else own
         self.need = 0.0 if far is None else math.hypot(*far)
+        led = self.heard.get(tugger) if tugger != NONE else None
+        if led is not None:
+            # while I follow a tugger, my own way is not what I go by: my need stays below
+            # its need, or going its way (away from my goal) would soon make me the one
+            # it must follow, and we would take turns for ever
+            self.need = min(self.need, max(0.0, led[0].need - 0.01))
         if tugger == NONE and own is None:
             return (0.0, 0.0), keep
         gx, gy = own if own is not None else (0.0, 0.0)
@@ -103,7 +110,12 @@ class Motion:
         """Room kept on my edge to a neighbour that comes round a wall to me: at the edge's
         full length it could not step along the wall without lengthening the edge, and we
         would both wait for ever."""
-        return FOLLOW_GIVE if self._comes_round(sn) else 0.0
+        if not self._comes_round(sn):
+            return 0.0
+        # room helps only a follower free to take it: one that another edge holds back
+        # cannot come nearer, and the room would shorten the rope it hangs on
+        m = self.heard[sn][0]
+        return FOLLOW_GIVE if all(h == self.sn for h in m.tug) else 0.0
 
     def _tugger(self, ids: tuple[int, ...], rd: Readings) -> int:
         """The tree neighbour I follow: the farthest that says I hold it back; and one
@@ -129,6 +141,8 @@ class Motion:
         """Where my own part of the sort takes me (before any tug); None: hold still.
         ``lanes``: take the lane detour if the straight way makes no progress."""
         nb = rd.neighbours
+        if self.detour > 0 and self._goal_est is not None:
+            return self._goal_est  # off the path, on my own way round to my slot
         target = self.approach
         if target != NONE and target in nb:
             return self._toward(target, rd)
@@ -184,7 +198,7 @@ class Motion:
         of one, or behind a row of them, makes no progress however it turns. Then it steps
         out to a lane ``lane`` off the line (the freer side), travels along it to beside
         its slot, and merges in from the side, where its neighbours are a whole spacing
-        away.
+        away. After a lane that brought it no nearer, the next is on the other side.
         """
         d = math.hypot(*goal)
         if d < self._lane_best - self.opts.lane_progress:
@@ -192,6 +206,11 @@ class Motion:
         else:
             self._lane_wait += 1
         if self._lane_rounds == 0 and self._lane_wait >= self.opts.lane_patience and d > 1.0:
+            # a lane that brought me no nearer had a robot in it coming the other way, or
+            # was the wrong side of one: two robots on one side of the line, going
+            # opposite ways, met head on in the same lane time after time
+            self._lane_other = d > self._lane_from - self.opts.lane_progress
+            self._lane_from, self._lane_prev = d, self._lane_side
             self._lane_rounds, self._lane_side = self.opts.lane_rounds, 0.0
         if self._lane_rounds == 0 or self.to_min is None or self.to_max is None:
             return goal
@@ -210,6 +229,8 @@ class Motion:
             plus, minus = self._walled((nx, ny), across, rd)
             if plus != minus:  # a lane against a wall would be no lane at all
                 self._lane_side = -1.0 if plus else 1.0
+            elif self._lane_other and self._lane_prev != 0.0:
+                self._lane_side = -self._lane_prev
             elif abs(across) < 0.5:
                 # on the line: keep to one side by the way I go (toward the max: +), so
                 # that two robots passing each other do not meet head on in one lane

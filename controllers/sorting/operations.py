@@ -1,6 +1,7 @@
-"""Insertion, deletion, navigation, and the ``slots`` rule's jumps and the max's re-attachment
-(SPEC §4.2), each agreed in a two-message handshake: a robot asks the partner of an
-operation, the partner accepts, and only then does the asker change its parent."""
+"""Insertion, deletion, navigation, and the ``slots`` rule's jumps and re-attachments (of the
+max, and of a robot leaving the path: ``detour.py``) (SPEC §4.2), each agreed in a
+two-message handshake: a robot asks the partner of an operation, the partner accepts, and
+only then does the asker change its parent."""
 
 from __future__ import annotations
 
@@ -20,6 +21,7 @@ from controllers.messages import (
     Message,
 )
 from controllers.readings import Readings, Vec
+from controllers.sorting.detour import DETOUR_ROUNDS
 
 
 @dataclass(slots=True)
@@ -53,6 +55,10 @@ class Operations:
                     self.parent = req.target
                     self.switches += 1
                     switched = True
+                    # a leaf that left the path goes round on its own; a jump ends that
+                    leaving = req.op == REATTACH and self.leaving > 0
+                    self.detour = DETOUR_ROUNDS if leaving else 0
+                    self.leaving = 0
                 self._sight = self.opts.line_of_sight
                 self.quiet_until = self.round + 2
             elif self.round - req.since > self.opts.handshake_timeout:
@@ -132,6 +138,9 @@ class Operations:
         """Operations whose conditions hold now, in order of preference, as (op, target)."""
         pm = self._peer(self.parent, msgs)
         out: list[tuple[int, int]] = []
+        if self.detour > 0:  # on my own way round: back on the path only at my slot
+            target = self._jump(msgs, rd, pm) if strict and self._detour_done else None
+            return [(JUMP, target)] if target is not None else []
         if self.slots and strict:
             target = self._reattach(msgs, rd)
             if target is not None:
@@ -149,14 +158,14 @@ class Operations:
             if sn != self.sn and m.parent == self.parent and m.go and m.root == self.root
         ]
         if self.on_path:
-            if grand_ok and (gm.key > pm.key or pm.key > self.key):
+            if grand_ok and (gm.key > pm.key or pm.key > self.key or pm.leaving):
                 out.append((DELETE, gm.sn))
             ins = [s for s in siblings if not s.on_path and pm.key < s.key < self.key]
             for s in sorted(ins, key=lambda m: m.key, reverse=True):
                 if self._in_reach(s.sn, rd, strict, True):
                     out.append((INSERT, s.sn))
         else:
-            if grand_ok and self.key < pm.key:
+            if grand_ok and (self.key < pm.key or pm.leaving):
                 out.append((NAV_MIN, gm.sn))
             if self.key > pm.key:
                 for s in siblings:
@@ -213,6 +222,8 @@ class Operations:
 
     def _can_accept(self, m: Message, msgs: dict[int, Message], rd: Readings) -> bool:
         if not (m.go and m.root == self.root) or m.sn == self.parent:
+            return False
+        if self.leaving or self.detour:  # I am to be a leaf: no new children
             return False
         if not self._in_reach(m.sn, rd):
             return False
@@ -293,8 +304,13 @@ class Operations:
         beside the max once it is out. Only a leaf re-attaches: with nobody below it, no
         choice of parent can close a cycle. Nobody is below me when no message names me
         as parent and I accepted no request lately (a child's message may be on its way).
+        A robot leaving the path (``detour.py``) re-attaches the same way once its
+        children have taken its parent, to anyone but an end or another leaving robot.
         """
-        if self.key != self.gmax or self.parent == NONE or self.parent not in self._tuggers:
+        leaving = self.leaving > 0
+        if self.parent == NONE or not (
+            leaving or (self.key == self.gmax and self.parent in self._tuggers)
+        ):
             return None
         if self.children or self.round - self._accepted_at <= self.opts.jump_lock:
             return None
@@ -308,6 +324,7 @@ class Operations:
                 or m.stale
                 or m.requesting
                 or m.parent == NONE
+                or (leaving and (m.key == m.gmax or m.leaving))  # the max holds still
                 or not self._in_reach(sn, rd)
             ):
                 continue

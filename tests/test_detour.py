@@ -1,0 +1,103 @@
+"""The detour off the path, driven by hand: the robot next to the min, held back by the
+min's edge while it follows a wall, leaves the path (its child takes the min), hangs as
+a leaf from another robot, goes its own way to its slot, and is back on the path there."""
+
+import math
+
+from harness import HandSwarm
+
+from controllers.params import RobotParams
+from controllers.sorting.detour import DETOUR_DONE, LEAVE_AFTER
+
+SLOTS = RobotParams.of(rule="slots")
+
+
+def _is_tree(parents: dict[int, int], root: int) -> bool:
+    for sn in parents:
+        seen, at = set(), sn
+        while at != root:
+            if at in seen or at == -1:
+                return False
+            seen.add(at)
+            at = parents[at]
+    return True
+
+
+def _swarm() -> HandSwarm:
+    # path 0 (min) <- 1 <- 2 <- 3 (max) along y = 0; robot 1 is 8 off its slot at (10, 0)
+    robots = {0: (0.0, (0.0, 0.0)), 1: (1.0, (10.0, 8.0)), 2: (2.0, (20.0, 0.0))}
+    robots[3] = (3.0, (30.0, 0.0))
+    sw = HandSwarm(robots, {0: -1, 1: 0, 2: 1, 3: 2}, SLOTS)
+    for _ in range(40):  # frames, ranks and both ends travel along the path
+        sw.step()
+    assert sw.ctrl[1].on_path and sw.ctrl[1]._goal_est is not None
+    return sw
+
+
+def _pinned(sw: HandSwarm, rounds: int) -> None:
+    """Robot 1 stands still, its step cut by the min's edge, beside a wall."""
+    for _ in range(rounds):
+        sw.step()
+        sw.outbox[1] = sw.ctrl[1].moved((0.0, 0.0), (0,), True)
+
+
+def test_the_min_holding_me_back_beside_a_wall_makes_me_leave_the_path():
+    sw = _swarm()
+    _pinned(sw, LEAVE_AFTER - 1)
+    assert not sw.outbox[1].leaving  # not yet
+    _pinned(sw, 1)
+    assert sw.outbox[1].leaving
+    # its child takes the min (the paper's deletion), then it hangs from robot 2, the
+    # nearest that is neither an end nor leaving; the parents stay one tree throughout
+    for _ in range(40):
+        sw.step()
+        assert _is_tree(sw.parents(), 0)
+        if sw.ctrl[1].parent == 2:
+            break
+    assert sw.ctrl[2].parent == 0 and sw.ctrl[1].parent == 2
+    assert sw.ctrl[1].detour > 0 and not sw.ctrl[1].on_path
+
+
+def test_a_robot_without_a_wall_or_held_by_another_does_not_leave():
+    sw = _swarm()
+    for _ in range(2 * LEAVE_AFTER):
+        sw.step()
+        sw.outbox[1] = sw.ctrl[1].moved((0.0, 0.0), (0,), False)  # no wall
+    assert not sw.outbox[1].leaving
+    for _ in range(2 * LEAVE_AFTER):
+        sw.step()
+        sw.outbox[1] = sw.ctrl[1].moved((0.0, 0.0), (2,), True)  # held by its child
+    assert not sw.outbox[1].leaving
+
+
+def test_on_its_detour_a_robot_goes_to_its_slot_and_is_back_on_the_path_there():
+    sw = _swarm()
+    _pinned(sw, LEAVE_AFTER)
+    for _ in range(40):
+        sw.step()
+        if sw.ctrl[1].parent == 2:
+            break
+    c = sw.ctrl[1]
+    assert c.detour > 0
+    # it heads for its slot, and takes no parent on the way
+    for _ in range(30):
+        sw.step()
+        g = sw.decisions[1].goal_step
+        x, y = sw.pos[1]
+        to_slot = (10.0 - x, 0.0 - y)
+        if math.hypot(*to_slot) > DETOUR_DONE:
+            assert c.parent == 2
+            cos = (g[0] * to_slot[0] + g[1] * to_slot[1]) / (math.hypot(*g) * math.hypot(*to_slot))
+            assert cos > 0.99
+        sw.pos[1] = (x + g[0], y + g[1])
+        sw.outbox[1] = c.moved(g)
+        if c.detour == 0:
+            break
+    # at its slot it jumps back on the path beside the min, and 2 takes it back in
+    for _ in range(40):
+        sw.step()
+        assert _is_tree(sw.parents(), 0)
+        if sw.ctrl[2].parent == 1:
+            break
+    assert sw.parents() == {0: -1, 1: 0, 2: 1, 3: 2}
+    assert math.dist(sw.pos[1], (10.0, 0.0)) < DETOUR_DONE
