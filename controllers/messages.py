@@ -64,6 +64,6 @@ class Message:
     tug: tuple[int, ...] = ()
     follows: int = NONE  # the tugger I go round a wall to this round: it leaves me room
     # the min holds me back from behind a wall: my children take my parent, and once a
-    # leaf I hang from another robot and go round on my own (slots rule, ``DETOUR``)
+    # leaf I hang from another robot and go round on my own (slots rule, sorting/detour.py)
     leaving: bool = False
     need: float = 0.0  # how far my own goal is: the farther of two tuggers is followed

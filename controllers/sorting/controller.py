@@ -97,8 +97,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self._lane_best = math.inf  # nearest I have come to my slot lately
         self._lane_wait = 0  # rounds without getting nearer
         self._lane_from = math.inf  # how far my slot was when I last took a lane
-        self._lane_prev = 0.0  # and the side I took
-        self._lane_other = False  # that lane brought me no nearer: take the other one
+        self._lane_not = 0.0  # the side of a lane that brought me no nearer (0: none)
         self._lane_rounds = 0  # rounds left in the lane beside the line
         self._lane_side = 0.0
         self._off_path = 0  # rounds in a row off the main path
@@ -112,7 +111,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.following = NONE  # the tugger my aim is this round (NONE: my own goal)
         self.going_round = NONE  # the tugger I go round a wall to (it leaves me room)
         self._keep_ids: tuple[int, ...] = ()
-        # a robot the min holds back from behind a wall leaves the path (operations.py)
+        # a robot the min holds back from behind a wall leaves the path (detour.py)
         self._pinned = 0  # rounds in a row the min's edge cut my step beside a wall
         self.leaving = 0  # rounds left asking my children to take my parent (0: not)
         self.detour = 0  # rounds left on my own way round, hanging from a new parent

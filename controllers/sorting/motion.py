@@ -209,8 +209,9 @@ class Motion:
             # a lane that brought me no nearer had a robot in it coming the other way, or
             # was the wrong side of one: two robots on one side of the line, going
             # opposite ways, met head on in the same lane time after time
-            self._lane_other = d > self._lane_from - self.opts.lane_progress
-            self._lane_from, self._lane_prev = d, self._lane_side
+            failed = d > self._lane_from - self.opts.lane_progress
+            self._lane_not = self._lane_side if failed else 0.0
+            self._lane_from = d
             self._lane_rounds, self._lane_side = self.opts.lane_rounds, 0.0
         if self._lane_rounds == 0 or self.to_min is None or self.to_max is None:
             return goal
@@ -229,8 +230,8 @@ class Motion:
             plus, minus = self._walled((nx, ny), across, rd)
             if plus != minus:  # a lane against a wall would be no lane at all
                 self._lane_side = -1.0 if plus else 1.0
-            elif self._lane_other and self._lane_prev != 0.0:
-                self._lane_side = -self._lane_prev
+            elif self._lane_not != 0.0:
+                self._lane_side = -self._lane_not
             elif abs(across) < 0.5:
                 # on the line: keep to one side by the way I go (toward the max: +), so
                 # that two robots passing each other do not meet head on in one lane
