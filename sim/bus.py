@@ -10,10 +10,18 @@ lost message also hides where its sender is.
 from __future__ import annotations
 
 from collections import deque
+from dataclasses import dataclass
 
 import numpy as np
 
 from controllers.messages import Message
+
+
+@dataclass(frozen=True)
+class Delivery:
+    inboxes: list[list[Message]]  # per index into the round's ids
+    src: np.ndarray  # delivered copies: sender index ...
+    dst: np.ndarray  # ... and receiver index
 
 
 class Bus:
@@ -32,29 +40,39 @@ class Bus:
 
         ``pairs`` are index pairs (i, j), i < j, into ``ids`` of robots within comm range.
         """
+        d = self.deliver_edges(ids, pairs)
+        return {ids[j]: box for j, box in enumerate(d.inboxes) if box}
+
+    def deliver_edges(self, ids: list[int], pairs: np.ndarray) -> Delivery:
+        """As ``deliver``, as arrays: one inbox per index into ``ids`` and the delivered
+        (sender, receiver) index pairs, so no per-receiver dict is built on the way."""
         due = self._queue.popleft()
         self._queue.append([])
-        inboxes: dict[int, list[Message]] = {}
+        n = len(ids)
+        none = np.empty(0, dtype=np.intp)
         if not due or len(pairs) == 0:
-            return inboxes
+            return Delivery([[] for _ in range(n)], none, none)
         where = {rid: k for k, rid in enumerate(ids)}
-        msg_of: list[Message | None] = [None] * len(ids)
+        msg_of: list[Message | None] = [None] * n
         for sender, msg in due:
             k = where.get(sender)
             if k is not None:
                 msg_of[k] = msg
         src = np.concatenate([pairs[:, 0], pairs[:, 1]])
         dst = np.concatenate([pairs[:, 1], pairs[:, 0]])
-        has = np.fromiter((m is not None for m in msg_of), dtype=bool, count=len(ids))
+        has = np.fromiter((m is not None for m in msg_of), dtype=bool, count=n)
         src, dst = src[has[src]], dst[has[src]]
         if self.drop > 0:
             keep = self.rng.random(len(src)) >= self.drop
             self.dropped += int((~keep).sum())
             src, dst = src[keep], dst[keep]
         self.delivered += len(src)
-        for i, j in zip(src.tolist(), dst.tolist(), strict=True):
-            inboxes.setdefault(ids[j], []).append(msg_of[i])  # type: ignore[arg-type]
-        return inboxes
+        # grouped by receiver; a stable sort keeps each inbox in the order it was sent in
+        order = np.argsort(dst, kind="stable")
+        ordered = [msg_of[i] for i in src[order].tolist()]
+        bounds = np.searchsorted(dst[order], np.arange(n + 1)).tolist()
+        inboxes = [ordered[bounds[j] : bounds[j + 1]] for j in range(n)]
+        return Delivery(inboxes, src, dst)  # type: ignore[arg-type]
 
     def send(self, ids: list[int], messages: list[Message]) -> None:
         """Queue ``messages[i]`` from robot ``ids[i]``; it goes on air after ``delay``."""

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import gc
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
@@ -38,6 +40,24 @@ class RoundInfo:
     converged: bool
     electing: bool
     line_formed: bool = False
+
+
+@contextmanager
+def collector_paused() -> Iterator[None]:
+    """Python's cyclic garbage collector waits for the end of the round.
+
+    A round makes almost no reference cycles (reference counting frees what it drops),
+    but it makes and drops many small objects, and each 700 of them set off a
+    generational pass over every robot's memory: at 1,000 robots those passes took about
+    40% of a round. Paused, they run about once a round instead.
+    """
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
 
 
 class Simulation:
@@ -238,6 +258,10 @@ class Simulation:
 
     # ------------------------------------------------------------------ round
     def step(self) -> RoundInfo:
+        with collector_paused():
+            return self._step()
+
+    def _step(self) -> RoundInfo:
         clock = time.perf_counter
         t0 = clock()
         self.round += 1
@@ -259,7 +283,7 @@ class Simulation:
             self.disconnections += 1
         self._was_connected = connected
 
-        inboxes = self.bus.deliver(ids, comm_pairs)
+        delivery = self.bus.deliver_edges(ids, comm_pairs)
         readings = read_all(
             ids,
             pos,
@@ -270,11 +294,12 @@ class Simulation:
             self.scenario.sensing.noise,
             self._sense_rng,
             self._sense_walls(pos, heads),
-            heard={rid: {m.sn for m in msgs} for rid, msgs in inboxes.items()},
+            delivered=(delivery.src, delivery.dst),
         )
         t1 = clock()
         cmds = [
-            self.robots[rid].step(inboxes.get(rid, []), readings[i]) for i, rid in enumerate(ids)
+            self.robots[rid].step(box, sensed)
+            for rid, box, sensed in zip(ids, delivery.inboxes, readings, strict=True)
         ]
         t2 = clock()
         self.bus.send(ids, [c.message for c in cmds])

@@ -26,12 +26,14 @@ def read_all(
     rng: np.random.Generator,
     walls: list[list[Segment]] | None = None,
     heard: dict[int, set[int]] | None = None,
+    delivered: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> list[Readings]:
     """Readings for every robot from pairs found within max(comm_range, sense_range).
 
-    ``heard``: per receiver id, the senders whose message it received this round; a comm
-    neighbour's relative position is read off its message, so only those are known
-    (None: every robot in comm range, as for a lossless bus in unit tests).
+    A comm neighbour's relative position is read off its message, so only the senders a
+    robot heard this round are known: ``delivered`` gives them as (sender, receiver) index
+    arrays, ``heard`` as sender ids per receiver id; with neither, every robot in comm
+    range is heard, as on a lossless bus in unit tests.
     """
     n = len(ids)
     if len(pairs) == 0:
@@ -46,22 +48,31 @@ def read_all(
         local = local + rng.normal(0.0, noise, size=local.shape)
     order = np.argsort(me, kind="stable")
     me, other, local, dist = me[order], other[order], local[order], dist[order]
-    bounds = np.searchsorted(me, np.arange(n + 1))
-    comm = dist <= comm_range
-    sensed = dist <= sense_range
-    id_arr = np.asarray(ids)[other].tolist()
-    local_list = local.tolist()
-    comm_list = comm.tolist()
-    out: list[Readings] = []
-    empty: set[int] = set()
-    for i in range(n):
-        a, b = bounds[i], bounds[i + 1]
-        got = None if heard is None else heard.get(ids[i], empty)
-        nbrs = {
-            id_arr[k]: (local_list[k][0], local_list[k][1])
-            for k in range(a, b)
-            if comm_list[k] and (got is None or id_arr[k] in got)
-        }
-        discs = local[a:b][sensed[a:b]]
-        out.append(Readings(nbrs, discs, tuple(walls[i]) if walls else ()))
-    return out
+    id_of = np.asarray(ids)
+    known = dist <= comm_range
+    if delivered is not None:
+        src, dst = delivered
+        known &= np.isin(me * n + other, dst * n + src)
+    elif heard is not None:
+        got = [heard.get(rid, set()) for rid in ids]
+        known &= np.fromiter(
+            (int(o) in got[m] for m, o in zip(me.tolist(), id_of[other].tolist(), strict=True)),
+            dtype=bool,
+            count=len(me),
+        )
+    k = np.flatnonzero(known)
+    nbr_ids = id_of[other[k]].tolist()
+    nbr_at = list(zip(local[k, 0].tolist(), local[k, 1].tolist(), strict=True))
+    nb = np.searchsorted(me[k], np.arange(n + 1)).tolist()
+    sensed = np.flatnonzero(dist <= sense_range)
+    discs = local[sensed]
+    db = np.searchsorted(me[sensed], np.arange(n + 1)).tolist()
+    no_walls: tuple[Segment, ...] = ()
+    return [
+        Readings(
+            dict(zip(nbr_ids[nb[i] : nb[i + 1]], nbr_at[nb[i] : nb[i + 1]], strict=True)),
+            discs[db[i] : db[i + 1]],
+            tuple(walls[i]) if walls else no_walls,
+        )
+        for i in range(n)
+    ]

@@ -7,9 +7,17 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 import pymunk
+import pymunk.batch as pb
 from scipy.spatial import cKDTree
 
 ROBOT, OBSTACLE = 1, 2
+# body I/O in one call per round (pymunk.batch), not one Python call per body
+_READ = pb.BodyFields.BODY_ID | pb.BodyFields.POSITION | pb.BodyFields.ANGLE
+_READ_LAYOUT = pb.get_body_layout(_READ)
+_POS = _READ_LAYOUT[pb.BodyFields.POSITION][0]
+_ANGLE = _READ_LAYOUT[pb.BodyFields.ANGLE][0]
+_VEL = pb.BodyFields.VELOCITY
+_TOUCH = pb.ArbiterFields.BODY_A_ID | pb.ArbiterFields.BODY_B_ID
 # shape-filter categories: robot discs, the solid body of a point robot, static obstacles
 CAT_DISC, CAT_BODY, CAT_STATIC = 0b001, 0b010, 0b100
 
@@ -46,6 +54,12 @@ class World:
         self._index: dict[int, int] = {}
         self._shapes: list[list[pymunk.Circle]] = []
         self._joints: list[pymunk.Constraint] = []
+        self._buf = pb.Buffer()
+        # rows of the robot bodies and their control bodies in pymunk's body order, which
+        # changes only when bodies come or go (checked against the body ids on each read)
+        self._rows = self._control_rows = np.empty(0, dtype=np.intp)
+        self._body_ids = np.empty(0, dtype=np.uintp)
+        self._space_ids = np.empty(0, dtype=np.uintp)
         self.robot_robot = 0
         self.robot_obstacle = 0
         self.in_contact: set[int] = set()
@@ -118,6 +132,7 @@ class World:
         self.controls.append(control)
         self._shapes.append(shapes)
         self._joints.append(joint)
+        self._body_ids = np.empty(0, dtype=np.uintp)  # rows are found again on the next read
 
     def remove_robot(self, rid: int) -> None:
         i = self._index.pop(rid)
@@ -125,20 +140,63 @@ class World:
         for seq in (self.ids, self.bodies, self.controls, self._shapes, self._joints):
             del seq[i]
         self._index = {r: k for k, r in enumerate(self.ids)}
+        self._body_ids = np.empty(0, dtype=np.uintp)
 
     # ---------------------------------------------------------------- reading
+    def _read(self) -> np.ndarray:
+        """One record per body in pymunk's order: angle, x, y (see ``_READ_LAYOUT``)."""
+        buf = self._buf
+        buf.clear()
+        pb.get_space_bodies(self.space, _READ, buf)
+        ids = np.frombuffer(buf.int_buf(), dtype=np.uintp)
+        if len(ids) != len(self._space_ids) or not np.array_equal(ids, self._space_ids):
+            self._find_rows(ids)
+        return np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(len(ids), -1)
+
+    def _find_rows(self, space_ids: np.ndarray) -> None:
+        self._space_ids = space_ids.copy()
+        row = {int(b): k for k, b in enumerate(space_ids.tolist())}
+        self._rows = np.array([row[b.id] for b in self.bodies], dtype=np.intp)
+        self._control_rows = np.array([row[c.id] for c in self.controls], dtype=np.intp)
+        self._body_ids = space_ids[self._rows]
+
     def positions(self) -> np.ndarray:
         if not self.bodies:
             return np.empty((0, 2))
-        return np.array([tuple(b.position) for b in self.bodies], dtype=float)
+        return self._read()[self._rows, _POS : _POS + 2].copy()
 
     def headings(self) -> np.ndarray:
-        return np.array([b.angle for b in self.bodies], dtype=float)
+        if not self.bodies:
+            return np.empty(0)
+        return self._read()[self._rows, _ANGLE].copy()
 
-    def index_of(self, rid: int) -> int:
-        return self._index[rid]
+    def _set_velocities(self, bodies: np.ndarray, controls: np.ndarray) -> None:
+        """Velocities of every robot body and its control body, in one call."""
+        v = np.zeros((len(self._space_ids), 2))
+        v[self._rows] = bodies
+        v[self._control_rows] = controls
+        buf = pb.Buffer()
+        buf.set_float_buf(v.tobytes())
+        pb.set_space_bodies(self.space, _VEL, buf)
 
-    # --------------------------------------------------------------- stepping
+    def _touching(self) -> np.ndarray:
+        """Whether each robot body has an arbiter right now, as ``Body.each_arbiter`` says.
+
+        The space's cached arbiters (one batch read) are a superset of the bodies' own
+        lists: they keep recently separated pairs and sensor overlaps too. So only the few
+        bodies named there are asked one by one, and the answer is pymunk's own.
+        """
+        buf = self._buf
+        buf.clear()
+        pb.get_space_arbiters(self.space, _TOUCH, buf)
+        named = np.frombuffer(buf.int_buf(), dtype=np.uintp)
+        out = np.zeros(len(self.bodies), dtype=bool)
+        for i in np.flatnonzero(np.isin(self._body_ids, named)).tolist():
+            found: list[pymunk.Arbiter] = []
+            self.bodies[i].each_arbiter(found.append)
+            out[i] = bool(found)
+        return out
+
     def _robot_robot(self, arb: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
         self.robot_robot += 1
         a, b = arb.shapes
@@ -161,27 +219,27 @@ class World:
         if close is None:
             reach = 2 * self.radius + 4 * self.max_step
             close = cKDTree(self.positions()).query_pairs(reach, output_type="ndarray")
-        for body, control, (vx, vy) in zip(self.bodies, self.controls, velocities, strict=True):
-            v = (float(vx), float(vy))
-            control.velocity = v
-            # pymunk moves bodies before it solves constraints, so a disc at rest would
-            # lose the first substep and cover only (substeps - 1) / substeps of its step;
-            # a free disc starts the round at the commanded velocity, and the joint holds
-            # it there. A disc in contact starts at rest, and its contacts and the joint's
-            # force limit decide how far it gets, so it is never driven into what it
-            # touches.
-            touching: list[pymunk.Arbiter] = []
-            body.each_arbiter(touching.append)
-            if not touching:
-                body.velocity = v
+        velocities = np.asarray(velocities, dtype=float).reshape(-1, 2)
+        if not self.bodies:
+            for _ in range(self.substeps):
+                self.space.step(self.round_dt / self.substeps)
+            return
+        self._read()  # the rows of this round's bodies
+        # pymunk moves bodies before it solves constraints, so a disc at rest would lose
+        # the first substep and cover only (substeps - 1) / substeps of its step; a free
+        # disc starts the round at the commanded velocity, and the joint holds it there.
+        # A disc in contact starts at rest (as every disc ends a round), and its contacts
+        # and the joint's force limit decide how far it gets, so it is never driven into
+        # what it touches.
+        free = ~self._touching()
+        self._set_velocities(np.where(free[:, None], velocities, 0.0), velocities)
         dt = self.round_dt / self.substeps
         for _ in range(self.substeps):
             self.space.step(dt)
             pos = self.positions()
             self._track_clearance(pos, close)
             self._track_obstacles(pos)
-        for body in self.bodies:  # nothing coasts into the next round
-            body.velocity = (0.0, 0.0)
+        self._set_velocities(np.zeros_like(velocities), velocities)  # nothing coasts on
 
     def _track_clearance(self, pos: np.ndarray, close: np.ndarray) -> None:
         if len(close) == 0:
