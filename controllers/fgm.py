@@ -33,7 +33,8 @@ class Obstacle:
 
 def sensed_obstacles(readings: Readings, params: RobotParams, margin: float) -> list[Obstacle]:
     r = params.hardware.radius
-    out = [Obstacle(float(x), float(y), 2 * r + margin, True) for x, y in readings.discs]
+    inflated = 2 * r + margin
+    out = [Obstacle(x, y, inflated, True) for x, y in readings.discs.tolist()]
     for seg in readings.walls:
         out.extend(_segment_points(seg, params.hardware.sense_range, r + margin + _SAMPLE / 2))
     return out

@@ -50,6 +50,8 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.rng = rng
         self.round = 0
         self.heard: dict[int, tuple[Message, int]] = {}
+        self._fresh_for: tuple = ()  # the (round, epoch, root) of ``_fresh_table``
+        self._fresh_table: dict[int, Message] = {}
         # where each comm neighbour was when last heard (own frame, moved with my own
         # steps since) and that round: a lost message hides its sender for a round or two
         self._seen: dict[int, tuple[float, float, int]] = {}
@@ -175,7 +177,10 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         if self.round % 4 == 0:  # forgetting need not be exact to the round
             horizon = self.round - self.opts.neighbour_timeout
             self.heard = {sn: mt for sn, mt in self.heard.items() if mt[1] >= horizon}
-        newest = max((m.epoch for m, _ in self.heard.values()), default=self.epoch)
+        newest = self.epoch
+        for m, _ in self.heard.values():
+            if m.epoch > newest:
+                newest = m.epoch
         if newest > self.epoch:
             self._restart(newest)
         msgs = {sn: m for sn, (m, _) in self.heard.items() if m.epoch == self.epoch}

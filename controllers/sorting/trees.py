@@ -42,11 +42,21 @@ class Trees:
                     break
 
     def _fresh(self, sn: int) -> Message | None:
-        got = self.heard.get(sn)
-        if got is None or got[1] < self.round - self.opts.fresh_rounds:
-            return None
-        m = got[0]
-        return m if m.epoch == self.epoch and m.root == self.root else None
+        """The message ``sn`` sent lately, in my epoch and under my root, or None.
+
+        Asked dozens of times a round along the tree, so answered from a table built once
+        per (round, epoch, root); ``heard`` changes only at the start of a round."""
+        now = (self.round, self.epoch, self.root)
+        if self._fresh_for != now:
+            self._fresh_for = now
+            horizon = self.round - self.opts.fresh_rounds
+            epoch, root = self.epoch, self.root
+            self._fresh_table = {
+                s: m
+                for s, (m, t) in self.heard.items()
+                if t >= horizon and m.epoch == epoch and m.root == root
+            }
+        return self._fresh_table.get(sn)
 
     def _ancestors(self, x: int) -> set[int]:
         """The robots above ``x`` (a robot's parent) as far as the messages I heard lately
