@@ -12,7 +12,7 @@ import time
 import numpy as np
 
 from sim import scenario as sc
-from sim.loop import Simulation
+from sim.loop import Simulation, collector_paused
 from sim.world import World
 
 
@@ -68,15 +68,16 @@ def peak_rss_mb() -> float:
 def measure(n: int, avoidance: str, rounds: int) -> dict:
     """One row: ``rounds`` rounds after the election, and bare pymunk on the same discs."""
     sim = Simulation(bench_scenario(n, avoidance=avoidance))
-    while sim.election_round is None and sim.round < 2000:
-        sim.step()
-    sim.timing = dict.fromkeys(sim.timing, 0.0)
-    t0 = time.perf_counter()
-    nbrs = 0.0
-    for _ in range(rounds):
-        sim.step()
-        nbrs += sim.neighbour_count / rounds
-    wall = time.perf_counter() - t0
+    with collector_paused():  # as in ``Simulation.run``
+        while sim.election_round is None and sim.round < 2000:
+            sim.step()
+        sim.timing = dict.fromkeys(sim.timing, 0.0)
+        t0 = time.perf_counter()
+        nbrs = 0.0
+        for _ in range(rounds):
+            sim.step()
+            nbrs += sim.neighbour_count / rounds
+        wall = time.perf_counter() - t0
     rr = n * rounds
     per = wall / rr * 1e6
     bare = bare_pymunk(sim, rounds, np.random.default_rng(0)) / rr * 1e6

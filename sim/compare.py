@@ -87,7 +87,7 @@ def side_by_side_gif(
 
     from render.frame import Painter
     from render.gif import HOLD_MS
-    from sim.loop import Simulation
+    from sim.loop import Simulation, collector_paused
 
     base = sc.load(file).with_overrides(seed=seed, **{"stop.until": "line"})
     sims = [Simulation(base.with_overrides(**{"avoidance.method": m})) for m in methods]
@@ -105,17 +105,18 @@ def side_by_side_gif(
     done = [False] * len(sims)
     limit = base.stop.max_rounds
     t = 0
-    while not all(done):
-        t += 1
-        for i, s in enumerate(sims):
-            if done[i]:
-                continue
-            info = s.step()
-            done[i] = info.line_formed or s.round >= limit
-            if t % every == 0 or done[i]:
-                last[i] = painters[i].draw(info)
-        if t % every == 0 or all(done):
-            frames.append(row())
+    with collector_paused():  # as in ``Simulation.run``
+        while not all(done):
+            t += 1
+            for i, s in enumerate(sims):
+                if done[i]:
+                    continue
+                info = s.step()
+                done[i] = info.line_formed or s.round >= limit
+                if t % every == 0 or done[i]:
+                    last[i] = painters[i].draw(info)
+            if t % every == 0 or all(done):
+                frames.append(row())
     durations = [50.0] * (len(frames) - 1) + [HOLD_MS]
     tmp = Path(path).with_suffix(".tmp.gif")
     iio.imwrite(tmp, np.stack(frames), extension=".gif", duration=durations, loop=0)

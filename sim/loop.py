@@ -44,12 +44,13 @@ class RoundInfo:
 
 @contextmanager
 def collector_paused() -> Iterator[None]:
-    """Python's cyclic garbage collector waits for the end of the round.
+    """Python's cyclic garbage collector waits until the rounds inside are done.
 
-    A round makes almost no reference cycles (reference counting frees what it drops),
-    but it makes and drops many small objects, and each 700 of them set off a
+    Rounds make almost no reference cycles (reference counting frees what they drop),
+    but they make and drop many small objects, and each 700 of them set off a
     generational pass over every robot's memory: at 1,000 robots those passes took about
-    40% of a round. Paused, they run about once a round instead.
+    40% of a round, and even one pass a round about 10% at 3,000. ``run`` and the
+    drivers that step runs themselves pause it; it runs once when they are done.
     """
     was = gc.isenabled()
     gc.disable()
@@ -258,10 +259,6 @@ class Simulation:
 
     # ------------------------------------------------------------------ round
     def step(self) -> RoundInfo:
-        with collector_paused():
-            return self._step()
-
-    def _step(self) -> RoundInfo:
         clock = time.perf_counter
         t0 = clock()
         self.round += 1
@@ -421,15 +418,16 @@ class Simulation:
         limit = max_rounds or self.scenario.stop.max_rounds
         t0 = time.perf_counter()
         interrupted = False
-        while self.round < limit:
-            info = self.step()
-            if on_round is not None:
-                on_round(self, info)
-            if info.line_formed if self.scenario.stop.until == "line" else info.converged:
-                break
-            if should_stop is not None and should_stop():
-                interrupted = True
-                break
+        with collector_paused():
+            while self.round < limit:
+                info = self.step()
+                if on_round is not None:
+                    on_round(self, info)
+                if info.line_formed if self.scenario.stop.until == "line" else info.converged:
+                    break
+                if should_stop is not None and should_stop():
+                    interrupted = True
+                    break
         return self.result(time.perf_counter() - t0, interrupted)
 
     def result(self, wall_time: float, interrupted: bool = False) -> Result:
