@@ -55,7 +55,6 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         # where each comm neighbour was when last heard (own frame, moved with my own
         # steps since) and that round: a lost message hides its sender for a round or two
         self._seen: dict[int, tuple[float, float, int]] = {}
-        self.age: dict[int, int] = {}
         # election / primary tree
         self.root: Key = self.key
         self.dist = 0
@@ -160,12 +159,17 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         for sn, (x, y) in readings.neighbours.items():
             seen[sn] = (x, y, now)
         horizon = now - self.opts.neighbour_memory
-        self._seen = seen = {sn: v for sn, v in seen.items() if v[2] >= horizon}
-        self.age = {sn: now - v[2] for sn, v in seen.items()}
+        for sn in [sn for sn, v in seen.items() if v[2] < horizon]:
+            del seen[sn]
         if len(seen) == len(readings.neighbours):
             return readings
         nb = {sn: (v[0], v[1]) for sn, v in seen.items()}
         return Readings(nb, readings.discs, readings.walls)
+
+    def age(self, sn: int) -> int:
+        """Rounds since I last heard ``sn`` (0 for a robot I have no position of)."""
+        v = self._seen.get(sn)
+        return 0 if v is None else self.round - v[2]
 
     def step(self, inbox: list[Message], readings: Readings) -> Decision:
         self.round += 1

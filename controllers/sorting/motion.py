@@ -33,7 +33,7 @@ class Motion:
         speed = self.hw.speed
         ids = tuple(sn for sn in tree if sn in nb)
         self._keep_ids = kept = ids + self._cut_off(nb, tree) if self.slots else ids
-        keep = tuple((*nb[sn], self.age.get(sn, 0) * speed + self._give(sn)) for sn in kept)
+        keep = tuple((*nb[sn], self.age(sn) * speed + self._give(sn)) for sn in kept)
         if self.slots and self.round - self._go_round < GO_HOLD:
             # a robot that chose me as parent while my go was on its way to it is my child
             # before its message says so, over a slow bus: hold still until I hear it

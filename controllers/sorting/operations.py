@@ -106,7 +106,7 @@ class Operations:
             return False
         if not strict:
             return True
-        if math.hypot(*rel) + self.age.get(sn, 0) * self.hw.speed > self.p.safe_link:
+        if math.hypot(*rel) + self.age(sn) * self.hw.speed > self.p.safe_link:
             return False
         return not (sight and self._sight) or self._in_sight(sn, rel, rd)
 
