@@ -12,6 +12,10 @@ The one import for notebooks and scripts; the packages behind it (``sim``, ``con
     rows = so.sweep(["scenarios/paper-15.yaml"], seeds=range(4), out="out/mine")
     print(so.compare(["scenarios/paper-15.yaml"], seeds=range(4), out="out/cmp"))
 
+A loop of your own over ``so.Simulation(s).step()`` runs faster inside
+``with so.collector_paused():``, as ``run`` does (Python's cycle collector waits until the
+rounds are done).
+
 Dotted keys (``"stop.until"``, ``"avoidance.method"``) override any scenario field, with the
 same validation as the file: a bad value raises ``ScenarioError`` naming the key.
 """
@@ -24,7 +28,7 @@ from typing import Any
 
 from sim import scenario as _scenario
 from sim.errors import ScenarioError
-from sim.loop import Simulation
+from sim.loop import Simulation, collector_paused
 from sim.result import Result
 from sim.scenario import Scenario
 
@@ -33,6 +37,7 @@ __all__ = [
     "Scenario",
     "ScenarioError",
     "Simulation",
+    "collector_paused",
     "compare",
     "gif",
     "load",
