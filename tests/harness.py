@@ -47,7 +47,7 @@ class HandSwarm:
             for sn in self.ctrl
         }
         self.decisions = {sn: c.step(inbox[sn], self.readings(sn)) for sn, c in self.ctrl.items()}
-        self.outbox = {sn: d.message for sn, d in self.decisions.items()}
+        self.outbox = {sn: c._message() for sn, c in self.ctrl.items()}  # after the step
 
     def parents(self) -> dict[int, int]:
         return {sn: c.parent for sn, c in self.ctrl.items()}

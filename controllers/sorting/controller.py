@@ -27,7 +27,9 @@ from controllers.sorting.trees import Trees
 
 @dataclass(frozen=True, slots=True)
 class Decision:
-    message: Message
+    """What the sort wants this round; the message goes out after the step is known
+    (``moved``), so none is built here."""
+
     goal_step: Vec  # where the sorting rule wants to go this round, own frame, <= speed
     # tree neighbours (own frame, slack for a position last heard some rounds ago) that the
     # step must stay in range of
@@ -216,7 +218,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
             goal, keep = self._motion(readings)
         else:
             goal, keep, self._keep_ids = self._toward(self.approach, readings), (), ()
-        return Decision(self._message(), goal, keep, self._keep_ids)
+        return Decision(goal, keep, self._keep_ids)
 
     def _message(self) -> Message:
         req, acc = self.request, self.accepted

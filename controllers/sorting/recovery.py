@@ -84,10 +84,11 @@ class Recovery:
         (its walk ends at the robot that is gone)."""
         best = pm.seq
         seen = {self.sn, pm.sn}
+        fresh = self._fresh_msgs()
         x = pm.parent
         while x != NONE and x not in seen:
             seen.add(x)
-            m = self._fresh(x)
+            m = fresh.get(x)
             if m is None:
                 break
             best = max(best, m.seq)

@@ -42,10 +42,14 @@ class Trees:
                     break
 
     def _fresh(self, sn: int) -> Message | None:
-        """The message ``sn`` sent lately, in my epoch and under my root, or None.
+        """The message ``sn`` sent lately, in my epoch and under my root, or None."""
+        return self._fresh_msgs().get(sn)
 
-        Asked dozens of times a round along the tree, so answered from a table built once
-        per (round, epoch, root); ``heard`` changes only at the start of a round."""
+    def _fresh_msgs(self) -> dict[int, Message]:
+        """Every message heard lately in my epoch and under my root, by sender.
+
+        Asked dozens of times a round along the tree, so built once per (round, epoch,
+        root); ``heard`` changes only at the start of a round."""
         now = (self.round, self.epoch, self.root)
         if self._fresh_for != now:
             self._fresh_for = now
@@ -56,17 +60,18 @@ class Trees:
                 for s, (m, t) in self.heard.items()
                 if t >= horizon and m.epoch == epoch and m.root == root
             }
-        return self._fresh_table.get(sn)
+        return self._fresh_table
 
     def _ancestors(self, x: int) -> set[int]:
         """The robots above ``x`` (a robot's parent) as far as the messages I heard lately
         tell, ``x`` included."""
         out: set[int] = set()
+        fresh = self._fresh_msgs()
         while x != NONE and x not in out:
             out.add(x)
             if x == self.sn:
                 break  # I know my own parent better than any message does
-            n = self._fresh(x)
+            n = fresh.get(x)
             if n is None:
                 break
             x = n.parent
@@ -123,7 +128,8 @@ class Trees:
         messages I heard, and its hop count from me: rank, length and the vectors to the
         ends then travel many hops a round, not one, and cross fewer noisy hops."""
         nb = rd.neighbours
-        m = self._fresh(first)
+        fresh = self._fresh_msgs()
+        m = fresh.get(first)
         if m is None or first not in nb:
             return None
         hops, seen = 1, {self.sn, first}
@@ -131,7 +137,7 @@ class Trees:
             nxt = m.fparent if down else m.parent
             if nxt == NONE or nxt in seen or nxt not in nb:
                 return m, hops
-            n = self._fresh(nxt)
+            n = fresh.get(nxt)
             if n is None or not n.go or (down and not n.on_path):
                 return m, hops
             seen.add(nxt)
