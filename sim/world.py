@@ -197,6 +197,7 @@ class World:
             out[i] = bool(found)
         return out
 
+    # --------------------------------------------------------------- stepping
     def _robot_robot(self, arb: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
         self.robot_robot += 1
         a, b = arb.shapes
