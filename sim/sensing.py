@@ -25,15 +25,13 @@ def read_all(
     noise: float,
     rng: np.random.Generator,
     walls: list[list[Segment]] | None = None,
-    heard: dict[int, set[int]] | None = None,
     delivered: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> list[Readings]:
     """Readings for every robot from pairs found within max(comm_range, sense_range).
 
     A comm neighbour's relative position is read off its message, so only the senders a
     robot heard this round are known: ``delivered`` gives them as (sender, receiver) index
-    arrays, ``heard`` as sender ids per receiver id; with neither, every robot in comm
-    range is heard, as on a lossless bus in unit tests.
+    arrays (None: every robot in comm range is heard, as on a lossless bus).
     """
     n = len(ids)
     if len(pairs) == 0:
@@ -53,13 +51,6 @@ def read_all(
     if delivered is not None:
         src, dst = delivered
         known &= np.isin(me * n + other, dst * n + src)
-    elif heard is not None:
-        got = [heard.get(rid, set()) for rid in ids]
-        known &= np.fromiter(
-            (int(o) in got[m] for m, o in zip(me.tolist(), id_of[other].tolist(), strict=True)),
-            dtype=bool,
-            count=len(me),
-        )
     k = np.flatnonzero(known)
     nbr_ids = id_of[other[k]].tolist()
     nbr_at = list(zip(local[k, 0].tolist(), local[k, 1].tolist(), strict=True))

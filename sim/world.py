@@ -55,8 +55,8 @@ class World:
         self._shapes: list[list[pymunk.Circle]] = []
         self._joints: list[pymunk.Constraint] = []
         self._buf = pb.Buffer()
-        # rows of the robot bodies and their control bodies in pymunk's body order, which
-        # changes only when bodies come or go (checked against the body ids on each read)
+        # rows of the robot bodies and their control bodies in pymunk's body order, found
+        # again when bodies come or go or the order read differs from the one they came from
         self._rows = self._control_rows = np.empty(0, dtype=np.intp)
         self._body_ids = np.empty(0, dtype=np.uintp)
         self._space_ids = np.empty(0, dtype=np.uintp)
@@ -132,7 +132,7 @@ class World:
         self.controls.append(control)
         self._shapes.append(shapes)
         self._joints.append(joint)
-        self._body_ids = np.empty(0, dtype=np.uintp)  # rows are found again on the next read
+        self._space_ids = np.empty(0, dtype=np.uintp)  # rows are found again on the next read
 
     def remove_robot(self, rid: int) -> None:
         i = self._index.pop(rid)
@@ -140,7 +140,7 @@ class World:
         for seq in (self.ids, self.bodies, self.controls, self._shapes, self._joints):
             del seq[i]
         self._index = {r: k for k, r in enumerate(self.ids)}
-        self._body_ids = np.empty(0, dtype=np.uintp)
+        self._space_ids = np.empty(0, dtype=np.uintp)
 
     # ---------------------------------------------------------------- reading
     def _read(self) -> np.ndarray:
@@ -221,10 +221,6 @@ class World:
             reach = 2 * self.radius + 4 * self.max_step
             close = cKDTree(self.positions()).query_pairs(reach, output_type="ndarray")
         velocities = np.asarray(velocities, dtype=float).reshape(-1, 2)
-        if not self.bodies:
-            for _ in range(self.substeps):
-                self.space.step(self.round_dt / self.substeps)
-            return
         self._read()  # the rows of this round's bodies
         # pymunk moves bodies before it solves constraints, so a disc at rest would lose
         # the first substep and cover only (substeps - 1) / substeps of its step; a free
