@@ -10,11 +10,22 @@ lost message also hides where its sender is.
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 
 from controllers.messages import Message
+from sim.sensing import grouped
+
+
+@njit(cache=True)
+def gather(records: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """``records[rows]``, compiled: numpy copies structured rows one field at a time."""
+    out = np.empty(len(rows), records.dtype)
+    for k in range(len(rows)):
+        out[k] = records[rows[k]]
+    return out
 
 
 @dataclass(frozen=True)
@@ -22,6 +33,9 @@ class Delivery:
     inboxes: list[list[Message]]  # per index into the round's ids
     src: np.ndarray  # delivered copies: sender index ...
     dst: np.ndarray  # ... and receiver index
+    # ... and which way along which comm pair: k < len(pairs) is pairs[k, 0] -> pairs[k, 1],
+    # len(pairs) + k the other way
+    edges: np.ndarray = field(default_factory=lambda: np.empty(0, dtype=np.intp))
 
 
 class Bus:
@@ -58,21 +72,28 @@ class Bus:
             k = where.get(sender)
             if k is not None:
                 msg_of[k] = msg
-        src = np.concatenate([pairs[:, 0], pairs[:, 1]])
-        dst = np.concatenate([pairs[:, 1], pairs[:, 0]])
         has = np.fromiter((m is not None for m in msg_of), dtype=bool, count=n)
-        src, dst = src[has[src]], dst[has[src]]
-        if self.drop > 0:
-            keep = self.rng.random(len(src)) >= self.drop
-            self.dropped += int((~keep).sum())
-            src, dst = src[keep], dst[keep]
-        self.delivered += len(src)
+        src, dst, edges = self._on_air(has, pairs)
         # grouped by receiver; a stable sort keeps each inbox in the order it was sent in
         order = np.argsort(dst, kind="stable")
         ordered = [msg_of[i] for i in src[order].tolist()]
         bounds = np.searchsorted(dst[order], np.arange(n + 1)).tolist()
         inboxes = [ordered[bounds[j] : bounds[j + 1]] for j in range(n)]
-        return Delivery(inboxes, src, dst)  # type: ignore[arg-type]
+        return Delivery(inboxes, src, dst, edges)  # type: ignore[arg-type]
+
+    def _on_air(self, has: np.ndarray, pairs: np.ndarray) -> tuple[np.ndarray, ...]:
+        """The copies delivered this round, both ways along each comm pair from senders
+        with a message due, less the copies lost: sender and receiver indices, and the
+        directed edges they went along (see ``Delivery.edges``)."""
+        src = np.concatenate([pairs[:, 0], pairs[:, 1]])
+        dst = np.concatenate([pairs[:, 1], pairs[:, 0]])
+        edges = np.flatnonzero(has[src])
+        if self.drop > 0:
+            keep = self.rng.random(len(edges)) >= self.drop
+            self.dropped += int((~keep).sum())
+            edges = edges[keep]
+        self.delivered += len(edges)
+        return src[edges], dst[edges], edges
 
     def send(self, ids: list[int], messages: list[Message]) -> None:
         """Queue ``messages[i]`` from robot ``ids[i]``; it goes on air after ``delay``."""
@@ -83,3 +104,48 @@ class Bus:
         """A removed robot sends and receives nothing more."""
         for batch in self._queue:
             batch[:] = [(s, m) for s, m in batch if s != rid]
+
+
+@dataclass(frozen=True)
+class RecordDelivery:
+    inbox: np.ndarray  # every delivered copy, grouped by receiver index
+    ptr: np.ndarray  # receiver j's copies are inbox[ptr[j]:ptr[j + 1]]
+    src: np.ndarray
+    dst: np.ndarray
+    edges: np.ndarray  # as in ``Delivery``
+
+
+class RecordBus(Bus):
+    """The same bus for messages that are rows of a structured array (``controllers/arrays``):
+    the same copies are delivered and lost, with the same random draws."""
+
+    def __init__(self, drop: float, delay: int, rng: np.random.Generator, dtype: np.dtype):
+        super().__init__(drop, delay, rng)
+        self.dtype = dtype
+        empty = (np.empty(0, np.int64), np.empty(0, dtype))
+        self._batches: deque[tuple[np.ndarray, np.ndarray]] = deque(empty for _ in range(delay + 1))
+
+    def deliver_records(self, ids: list[int], pairs: np.ndarray) -> RecordDelivery:
+        senders, records = self._batches.popleft()
+        self._batches.append((np.empty(0, np.int64), np.empty(0, self.dtype)))
+        n = len(ids)
+        none = np.empty(0, dtype=np.intp)
+        if len(senders) == 0 or len(pairs) == 0:
+            return RecordDelivery(records[:0], np.zeros(n + 1, np.intp), none, none, none)
+        id_arr = np.asarray(ids, dtype=np.int64)
+        order = np.argsort(senders, kind="stable")
+        at = np.searchsorted(senders[order], id_arr)
+        at = np.minimum(at, len(senders) - 1)
+        has = senders[order][at] == id_arr
+        row = np.where(has, order[at], -1)
+        src, dst, edges = self._on_air(has, pairs)
+        by, ptr = grouped(dst, n)
+        inbox = gather(records, row[src[by]])
+        return RecordDelivery(inbox, ptr, src, dst, edges)
+
+    def send_records(self, ids: list[int], records: np.ndarray) -> None:
+        self.sent += len(records)
+        self._batches[-1] = (np.asarray(ids, dtype=np.int64), records.copy())
+
+    def forget(self, rid: int) -> None:
+        self._batches = deque((s[s != rid], r[s != rid]) for s, r in self._batches)

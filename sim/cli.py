@@ -36,6 +36,11 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--goal-pairs", type=int, help="sorting.goal_pairs (1: the paper's rule)")
     run.add_argument("--rule", choices=["paper", "slots"], help="sorting.rule")
     run.add_argument("--until", choices=["goal", "line"], help="stop.until")
+    run.add_argument(
+        "--engine", choices=["auto", "arrays", "objects"], default="auto",
+        help="arrays: one compiled call a round (paper rule, avoidance none or fgm); "
+        "objects: a controller object per robot; auto: arrays where they apply",
+    )  # fmt: skip
     val = sub.add_parser("validate", help="check a scenario file")
     val.add_argument("scenario")
     bench = sub.add_parser("bench", help="measure per-round cost against bare pymunk")
@@ -167,11 +172,15 @@ def summary(r) -> str:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    from sim.engine import EngineError
     from sim.loop import Simulation
     from sim.result import write_atomic
 
     s = _load(args.scenario, args)
-    sim = Simulation(s, source=args.scenario)
+    try:
+        sim = Simulation(s, source=args.scenario, engine=args.engine)
+    except EngineError as exc:
+        raise ScenarioError(args.scenario, str(exc), "--engine") from None
     for w in sim.warnings:
         print(f"warning: {args.scenario}: {w}", file=sys.stderr)
     if args.gif_every < 1 or args.gif_size < 32 or args.trails < 0:

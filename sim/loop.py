@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from controllers.arrays.records import MESSAGE, params_record
 from controllers.avoidance import make_filter
 from controllers.messages import NONE
 from controllers.orca import OrcaParams
@@ -18,7 +19,8 @@ from controllers.params import AvoidanceParams, Hardware, RobotParams, SortingPa
 from controllers.readings import Segment
 from controllers.robot import Robot
 from sim import metrics, obstacles
-from sim.bus import Bus
+from sim.bus import Bus, RecordBus
+from sim.engine import ArrayEngine, EngineError, RowView, supports
 from sim.placement import (
     components,
     line_blocked,
@@ -28,7 +30,7 @@ from sim.placement import (
 )
 from sim.result import Result, RobotState
 from sim.scenario import Scenario
-from sim.sensing import neighbour_pairs, read_all
+from sim.sensing import Sensed, heard_mask, neighbour_pairs, readings_of, sense_arrays
 from sim.world import World
 
 
@@ -64,7 +66,10 @@ def collector_paused() -> Iterator[None]:
 class Simulation:
     """Holds the truth of one run. Robots see only what ``sim.sensing`` and the bus give them."""
 
-    def __init__(self, scenario: Scenario, source: str = "scenario") -> None:
+    def __init__(self, scenario: Scenario, source: str = "scenario", engine: str = "auto") -> None:
+        """``engine``: "arrays" runs every robot's round in one compiled call (the paper's
+        rule, avoidance none or fgm), "objects" one controller object per robot, "auto"
+        the arrays where they run the scenario."""
         self.scenario = s = scenario
         seeds = np.random.SeedSequence(s.seed).spawn(3)
         place_rng, bus_rng, self._sense_rng = (np.random.default_rng(x) for x in seeds)
@@ -98,8 +103,20 @@ class Simulation:
             av.method, av.alpha, av.beta, av.fov_deg, av.margin, orca
         )
         self._segments = obstacles.segments(s)
-        self.bus = Bus(s.bus.drop, s.bus.delay, bus_rng)
-        self.robots: dict[int, Robot] = {}
+        arrays = supports(s.sorting.rule, av.method)
+        if engine == "arrays" and not arrays:
+            raise EngineError(
+                f"the array engine runs the paper rule with avoidance none or fgm, "
+                f"not rule {s.sorting.rule!r} with {av.method!r}"
+            )
+        self.engine: ArrayEngine | None = None
+        if arrays and engine != "objects":
+            P = params_record(self.params, av.method, av.alpha, av.beta, av.fov_deg, av.margin)
+            self.engine = ArrayEngine(self.params, P)
+            self.bus: Bus = RecordBus(s.bus.drop, s.bus.delay, bus_rng, MESSAGE)
+        else:
+            self.bus = Bus(s.bus.drop, s.bus.delay, bus_rng)
+        self.robots: dict[int, Robot | RowView] = {}
         self.values: dict[int, float] = {}
         self.removed: dict[int, RobotState] = {}
         for rid, value, pos, heading in zip(
@@ -144,7 +161,11 @@ class Simulation:
 
     def _add(self, rid: int, value: float, pos, heading: float) -> None:
         rng = np.random.default_rng([self.scenario.seed, rid, 1])
-        self.robots[rid] = Robot(rid, value, self.params, self._filter(), rng)
+        if self.engine is not None:
+            self.engine.add(rid, value, rng)
+            self.robots[rid] = RowView(self.engine, rid)
+        else:
+            self.robots[rid] = Robot(rid, value, self.params, self._filter(), rng)
         self.values[rid] = value
         self.world.add_robot(rid, pos, heading)
 
@@ -153,7 +174,15 @@ class Simulation:
         return {rid: (self.values[rid], rid) for rid in self.robots}
 
     def parents(self) -> dict[int, int]:
+        if self.engine is not None:
+            e = self.engine
+            return dict(zip(e.ids, e.state["parent"].tolist(), strict=True))
         return {rid: rb.brain.parent for rid, rb in self.robots.items()}
+
+    def _switches(self) -> int:
+        if self.engine is not None:
+            return int(self.engine.state["switches"].sum())
+        return sum(rb.brain.switches for rb in self.robots.values())  # type: ignore[union-attr]
 
     def positions_by_id(self) -> dict[int, np.ndarray]:
         return dict(zip(self.world.ids, self.world.positions(), strict=True))
@@ -173,6 +202,8 @@ class Simulation:
                     rid, self.values[rid], float(p[0]), float(p[1]), False, True
                 )
                 del self.robots[rid]
+                if self.engine is not None:
+                    self.engine.remove(rid)
                 self.world.remove_robot(rid)
                 self.bus.forget(rid)
             if gone:
@@ -271,40 +302,36 @@ class Simulation:
         pairs = neighbour_pairs(pos, reach)
         if len(pairs):
             d = np.hypot(*(pos[pairs[:, 0]] - pos[pairs[:, 1]]).T)
-            comm_pairs = pairs[d <= p.hardware.comm_range]
+            comm = np.flatnonzero(d <= p.hardware.comm_range)
+            comm_pairs = pairs[comm]
             close = pairs[d <= 2 * p.hardware.radius + 4 * p.hardware.speed]
         else:
             comm_pairs = close = pairs
+            comm = np.empty(0, dtype=np.intp)
         connected = metrics.connected(len(ids), comm_pairs)
         if self._was_connected and not connected:
             self.disconnections += 1
         self._was_connected = connected
 
-        delivery = self.bus.deliver_edges(ids, comm_pairs)
-        readings = read_all(
-            ids,
-            pos,
-            heads,
-            pairs,
-            p.hardware.comm_range,
-            p.hardware.sense_range,
-            self.scenario.sensing.noise,
-            self._sense_rng,
-            self._sense_walls(pos, heads),
-            delivered=(delivery.src, delivery.dst),
-        )
-        t1 = clock()
-        cmds = [
-            self.robots[rid].step(box, sensed)
-            for rid, box, sensed in zip(ids, delivery.inboxes, readings, strict=True)
-        ]
-        t2 = clock()
-        self.bus.send(ids, [c.message for c in cmds])
+        if self.engine is not None:
+            steps, waited, t1, t2 = self._engine_round(ids, pos, heads, pairs, comm)
+        else:
+            delivery = self.bus.deliver_edges(ids, comm_pairs)
+            sensed = self._sense(ids, pos, heads, pairs, heard_mask(pairs, comm, delivery.edges))
+            readings = readings_of(sensed, self._sense_walls(pos, heads))
+            t1 = clock()
+            cmds = [
+                self.robots[rid].step(box, sensed)  # type: ignore[union-attr]
+                for rid, box, sensed in zip(ids, delivery.inboxes, readings, strict=True)
+            ]
+            t2 = clock()
+            self.bus.send(ids, [c.message for c in cmds])
+            steps = np.array([c.step for c in cmds], dtype=float).reshape(-1, 2)
+            waited = [c.waited for c in cmds]
         self.neighbour_count = 2 * len(comm_pairs) / max(1, len(ids))
         t3 = clock()
 
-        steps = np.array([c.step for c in cmds], dtype=float).reshape(-1, 2)
-        self.waits += sum(c.waited for c in cmds)
+        self.waits += int(sum(waited))
         c, s = np.cos(heads), np.sin(heads)
         world_steps = np.column_stack(
             [c * steps[:, 0] - s * steps[:, 1], s * steps[:, 0] + c * steps[:, 1]]
@@ -324,6 +351,30 @@ class Simulation:
         tm["physics"] += t4 - t3
         tm["metrics"] += clock() - t4
         return info
+
+    def _sense(self, ids, pos, heads, pairs, heard) -> Sensed:
+        hw = self.params.hardware
+        noise = self.scenario.sensing.noise
+        return sense_arrays(
+            ids, pos, heads, pairs, hw.comm_range, hw.sense_range, noise, self._sense_rng, heard
+        )
+
+    def _engine_round(self, ids, pos, heads, pairs, comm) -> tuple:
+        """The round on the array engine: the same bus, sensing and walls as for objects.
+        Returns the steps, who waited, and when sensing and the controllers were done."""
+        assert self.engine is not None and isinstance(self.bus, RecordBus)
+        delivery = self.bus.deliver_records(ids, pairs[comm])
+        sensed = self._sense(ids, pos, heads, pairs, heard_mask(pairs, comm, delivery.edges))
+        walls = self._sense_walls(pos, heads)
+        counts = [len(w) for w in walls]
+        wall_ptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.intp)
+        flat = [(*g.a, *g.b) for w in walls for g in w]
+        wall_xy = np.array(flat, dtype=float).reshape(-1, 4)
+        t1 = time.perf_counter()
+        steps, waited = self.engine.round(ids, delivery, sensed, wall_xy, wall_ptr)
+        t2 = time.perf_counter()
+        self.bus.send_records(ids, self.engine.out)
+        return steps, waited, t1, t2
 
     def _sense_walls(self, pos: np.ndarray, heads: np.ndarray) -> list[list[Segment]]:
         """Boundary and obstacle edges within sense range, in each robot's own frame."""
@@ -345,13 +396,16 @@ class Simulation:
         return out
 
     def _measure(self, ids: list[int], pos: np.ndarray, moved: np.ndarray) -> RoundInfo:
-        brains = [self.robots[rid].brain for rid in ids]
-        electing = not all(b.go for b in brains)
+        if self.engine is not None:
+            go = self.engine.state["go"].tolist()
+        else:
+            go = [self.robots[rid].brain.go for rid in ids]  # type: ignore[union-attr]
+        electing = not all(go)
         if self.election_round is None and not electing:
             self.election_round = self.round
-        parents = {rid: b.parent for rid, b in zip(ids, brains, strict=True)}
+        parents = self.parents()
         keys = self.keys()
-        if any(b.go for b in brains) and not metrics.is_one_tree(parents):
+        if any(go) and not metrics.is_one_tree(parents):
             self.tree_violations += 1
             if metrics.has_cycle(parents):
                 self.tree_cycles += 1
@@ -476,7 +530,7 @@ class Simulation:
             election_round=self.election_round,
             tree_violations=self.tree_violations,
             tree_cycles=self.tree_cycles,
-            parent_switches=sum(rb.brain.switches for rb in self.robots.values()),
+            parent_switches=self._switches(),
             goal_error={
                 "max": round(float(errs.max()), 4) if len(errs) else 0.0,
                 "mean": round(float(errs.mean()), 4) if len(errs) else 0.0,

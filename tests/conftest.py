@@ -2,5 +2,16 @@ import os
 import sys
 from pathlib import Path
 
+import pytest
+
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 sys.path.insert(0, str(Path(__file__).parent))
+
+
+@pytest.fixture(params=["objects", "arrays"])
+def either_engine(request, monkeypatch):
+    """Hand-driven tests run on the object controller and on the array engine's robot."""
+    import harness
+
+    monkeypatch.setattr(harness, "KIND", request.param)
+    return request.param

@@ -1,4 +1,8 @@
-"""Drive real controllers by hand: static positions, all-to-all radio within range, no world."""
+"""Drive real controllers by hand: static positions, all-to-all radio within range, no world.
+
+``KIND`` picks the controller: "objects" (``SortingController``) or "arrays" (the array
+engine's ``OneRobot``, the paper's rule only); the ``either_engine`` fixture runs a test
+on both."""
 
 from __future__ import annotations
 
@@ -11,6 +15,20 @@ from controllers.params import RobotParams
 from controllers.readings import Readings
 from controllers.sorting import SortingController
 
+KIND = "objects"
+
+
+def controller(sn: int, value: float, params: RobotParams, rng: np.random.Generator):
+    if KIND == "arrays":
+        import pytest
+
+        from controllers.arrays.one import OneRobot
+
+        if params.sorting.rule != "paper":
+            pytest.skip("the array engine runs the paper rule only")
+        return OneRobot(sn, value, params, rng)
+    return SortingController(sn, value, params, rng)
+
 
 class HandSwarm:
     def __init__(
@@ -22,7 +40,7 @@ class HandSwarm:
         self.params = params or RobotParams()
         self.pos = {sn: p for sn, (_, p) in robots.items()}
         self.ctrl = {
-            sn: SortingController(sn, v, self.params, np.random.default_rng(sn))
+            sn: controller(sn, v, self.params, np.random.default_rng(sn))
             for sn, (v, _) in robots.items()
         }
         if parents is not None:  # a hand-built tree, election already over

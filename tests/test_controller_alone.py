@@ -3,9 +3,12 @@
 import inspect
 import math
 
+import pytest
 from harness import HandSwarm
 
 from controllers.sorting import SortingController
+
+pytestmark = pytest.mark.usefixtures("either_engine")
 
 
 def test_constructor_takes_only_own_data():

@@ -32,18 +32,21 @@ def _corner() -> list[tuple[float, float]]:
     return [(k * S, 0.0) for k in range(5)] + [(4 * S, k * S) for k in range(1, 5)]
 
 
+@pytest.mark.usefixtures("either_engine")
 def test_a_straight_evenly_spaced_line_stays_put():
     sw = _chain([(k * S, 0.0) for k in range(11)], pairs=4)
     for d in sw.decisions.values():
         assert math.hypot(*d.goal_step) < 1e-9
 
 
+@pytest.mark.usefixtures("either_engine")
 def test_one_pair_is_the_paper_midpoint():
     sw = _chain(_corner(), pairs=1)
     gx, gy = sw.decisions[4].goal_step  # midpoint of robots 3 and 5
     assert gx == pytest.approx(-S / 2) and gy == pytest.approx(S / 2)
 
 
+@pytest.mark.usefixtures("either_engine")
 def test_four_pairs_average_the_midpoints_of_the_kth_neighbours():
     sw = _chain(_corner(), pairs=4)
     assert sw.ctrl[4].on_path and sw.ctrl[4].dist == 4
@@ -53,6 +56,7 @@ def test_four_pairs_average_the_midpoints_of_the_kth_neighbours():
     assert gx == pytest.approx(-5 * S / 4) and gy == pytest.approx(5 * S / 4)
 
 
+@pytest.mark.usefixtures("either_engine")
 def test_the_stencil_narrows_near_the_ends():
     one, four = _chain(_corner(), pairs=1), _chain(_corner(), pairs=4)
     # robot 1 has no robot two hops before it, so only its own neighbours count

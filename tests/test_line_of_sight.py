@@ -7,6 +7,8 @@ from harness import NONE, HandSwarm
 
 from controllers.params import RobotParams
 
+pytestmark = pytest.mark.usefixtures("either_engine")
+
 # path A(1) - P(8) - U(5) - M(9), with M lying on the segment from U to its grandparent A
 ROBOTS = {0: (1, (0.0, 0.0)), 1: (8, (2.0, 3.0)), 2: (5, (4.0, 0.0)), 3: (9, (2.0, 0.0))}
 PARENTS = {0: NONE, 1: 0, 2: 1, 3: 2}

@@ -1,6 +1,9 @@
 """Each topological operation on a small hand-built tree, before and after (SPEC §4.2)."""
 
+import pytest
 from harness import NONE, HandSwarm
+
+pytestmark = pytest.mark.usefixtures("either_engine")
 
 
 def line(*xs):

@@ -1,8 +1,11 @@
 """Fault recovery on hand-driven controllers: who an orphan picks, and re-election."""
 
+import pytest
 from harness import HandSwarm
 
 from sim.metrics import has_cycle, is_one_tree
+
+pytestmark = pytest.mark.usefixtures("either_engine")
 
 # root 0 - 1 - 2 - 3 along the x axis, 4 off to the side, hanging from the root
 ROBOTS = {

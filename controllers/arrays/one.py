@@ -1,0 +1,152 @@
+"""One robot of the array engine, driven by hand: the same kernels on its own rows.
+
+``OneRobot`` reads and answers like ``SortingController`` (``step`` gives the sort's
+``Decision``, ``_message`` its broadcast) and ``Robot`` (``command``), so that the
+hand-driven tests run on either; the conversions between ``Message`` objects and records
+are here too.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from controllers.arrays.records import MESSAGE, SEEN, STATE, new_state, params_record
+from controllers.arrays.robot import robot_round, sort_round
+from controllers.messages import NONE, Message
+from controllers.params import RobotParams
+from controllers.readings import Readings
+from controllers.robot import Command
+from controllers.sorting.controller import Decision
+
+_KEYS = {"root": "root", "sub_max": "sub", "gmax": "gmax"}
+
+
+def to_record(m: Message) -> np.void:
+    r = np.zeros(1, MESSAGE)[0]
+    r["sn"], r["key_v"] = m.sn, m.key[0]
+    r["root_v"], r["root_s"] = m.root
+    r["sub_v"], r["sub_s"] = m.sub_max
+    r["gmax_v"], r["gmax_s"] = m.gmax
+    for name in MESSAGE.names:
+        if hasattr(m, name) and name not in ("sn",):
+            r[name] = getattr(m, name)
+    return r
+
+
+def to_message(r: np.void) -> Message:
+    sn = int(r["sn"])
+    plain = {
+        name: r[name].item()
+        for name in MESSAGE.names
+        if name not in ("key_v", "root_v", "root_s", "sub_v", "sub_s", "gmax_v", "gmax_s")
+    }
+    return Message(
+        key=(float(r["key_v"]), sn),
+        root=(float(r["root_v"]), int(r["root_s"])),
+        sub_max=(float(r["sub_v"]), int(r["sub_s"])),
+        gmax=(float(r["gmax_v"]), int(r["gmax_s"])),
+        **plain,
+    )
+
+
+class OneRobot:
+    """The paper's rule on one robot's own rows, for tests and notebooks."""
+
+    def __init__(
+        self,
+        sn: int,
+        value: float,
+        params: RobotParams,
+        rng: np.random.Generator,
+        P: np.ndarray | None = None,
+        capacity: int = 64,
+    ) -> None:
+        s = self.__dict__
+        s["sn"], s["params"], s["rng"] = sn, params, rng
+        s["P"] = P if P is not None else params_record(params, "none", 1.0, 1.0, 180.0, 0.1)
+        s["row"] = new_state(sn, value, params)
+        s["heard"] = np.zeros(capacity, MESSAGE)
+        s["heard_t"] = np.zeros(capacity, np.int32)
+        s["seen"] = np.zeros(capacity, SEEN)
+        s["draws"] = rng.integers(0, 4, size=256)
+        s["out"] = np.zeros(1, MESSAGE)
+        s["out"][0] = self._record_now()
+
+    # --------------------------------------------------------------- state
+    def __getattr__(self, name: str):
+        r = self.__dict__["row"][0]
+        if name in _KEYS:
+            f = _KEYS[name]
+            return (float(r[f + "_v"]), int(r[f + "_s"]))
+        if name == "key":
+            return (float(r["key_v"]), self.sn)
+        if name == "request":
+            return (int(r["req_target"]), int(r["req_op"])) if r["req"] else None
+        if name in STATE.names:
+            return r[name].item()
+        raise AttributeError(name)
+
+    def __setattr__(self, name: str, value) -> None:
+        r = self.row[0]
+        if name in _KEYS:
+            f = _KEYS[name]
+            r[f + "_v"], r[f + "_s"] = value
+        elif name in STATE.names:
+            r[name] = value
+        else:
+            raise AttributeError(f"OneRobot has no field {name!r}")
+
+    def _record_now(self) -> np.void:
+        out = np.zeros(1, MESSAGE)
+        r, st = out[0], self.row[0]
+        for name in MESSAGE.names:
+            if name in STATE.names:
+                r[name] = st[name]
+        r["requesting"] = st["req"]
+        r["request_to"] = st["req_target"] if st["req"] else NONE
+        r["request_op"] = st["req_op"] if st["req"] else 0
+        r["request_id"] = st["req_rid"] if st["req"] else 0
+        r["accept_to"] = st["acc_child"] if st["acc"] else NONE
+        r["accept_id"] = st["acc_rid"] if st["acc"] else 0
+        return r
+
+    def _message(self) -> Message:
+        """The message I would send now (as ``SortingController._message``)."""
+        return to_message(self._record_now())
+
+    # --------------------------------------------------------------- round
+    def _inputs(self, inbox: list[Message], readings: Readings):
+        box = np.zeros(len(inbox), MESSAGE)
+        for k, m in enumerate(inbox):
+            box[k] = to_record(m)
+        nb = readings.neighbours
+        nb_sn = np.array(list(nb), dtype=np.int64)
+        nb_xy = np.array(list(nb.values()), dtype=float).reshape(-1, 2)
+        discs = np.asarray(readings.discs, dtype=float).reshape(-1, 2)
+        walls = np.array([(*w.a, *w.b) for w in readings.walls], dtype=float).reshape(-1, 4)
+        need = self.nheard + len(inbox) + len(nb)
+        if need > len(self.heard):  # room for everyone I may hear (a hand swarm is small)
+            for name in ("heard", "heard_t", "seen"):
+                old = self.__dict__[name]
+                new = np.zeros(2 * need, old.dtype)
+                new[: len(old)] = old
+                self.__dict__[name] = new
+        return box, nb_sn, nb_xy, discs, walls
+
+    def step(self, inbox: list[Message], readings: Readings) -> Decision:
+        """The sort alone (``SortingController.step``)."""
+        box, nb_sn, nb_xy, _, _ = self._inputs(inbox, readings)
+        gx, gy, keep = sort_round(
+            self.row[0], self.heard, self.heard_t, self.seen, self.P[0], box, nb_sn, nb_xy,
+            self.draws,
+        )  # fmt: skip
+        return Decision((gx, gy), tuple(tuple(float(v) for v in q) for q in keep))
+
+    def command(self, inbox: list[Message], readings: Readings) -> Command:
+        """The whole robot: sort, avoidance, link guard (``Robot.step``)."""
+        box, nb_sn, nb_xy, discs, walls = self._inputs(inbox, readings)
+        sx, sy, waited = robot_round(
+            self.row[0], self.heard, self.heard_t, self.seen, self.P[0], box, nb_sn, nb_xy,
+            discs, walls, self.draws, self.out[0],
+        )  # fmt: skip
+        return Command(to_message(self.out[0]), (sx, sy), bool(waited))

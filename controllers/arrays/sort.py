@@ -1,0 +1,547 @@
+"""The paper's topological sort on one robot's rows (``controllers/sorting``, rule ``paper``).
+
+Each function takes the robot's own state record ``me``, its heard messages ``H`` (with the
+rounds they were heard, ``ht``), its remembered neighbour positions ``S`` and the shared
+parameters ``P``; the message table is searched in the order the controller's dicts keep,
+so that every tie falls the same way. ``mep`` is the epoch ``msgs`` was taken in at the
+start of the round (``SortingController.step``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from controllers.arrays.pymath import hypot
+
+NONE = -1
+INSERT, DELETE, NAV_MIN, NAV_MAX, JUMP, REATTACH = 1, 2, 3, 4, 5, 6
+
+
+@njit(cache=True, inline="always")
+def key_lt(av: float, a_s: int, bv: float, b_s: int) -> bool:
+    return av < bv or (av == bv and a_s < b_s)
+
+
+@njit(cache=True, inline="always")
+def my_root(me, m) -> bool:
+    """``m.root == self.root``."""
+    return m.root_v == me.root_v and m.root_s == me.root_s
+
+
+@njit(cache=True, inline="always")
+def my_child(me, m, mep: int) -> bool:
+    """A message in ``msgs`` that names me as parent, under my root (``children``)."""
+    return m.epoch == mep and m.parent == me.sn and my_root(me, m)
+
+
+# ------------------------------------------------------------------ lookups
+@njit(cache=True)
+def find(H, n: int, sn: int) -> int:
+    """Index of ``sn``'s message in my memory, -1 if I have none."""
+    for i in range(n):
+        if H[i].sn == sn:
+            return i
+    return -1
+
+
+@njit(cache=True)
+def msg(me, H, sn: int, mep: int) -> int:
+    """``msgs.get(sn)``: its message if of the epoch ``msgs`` was taken in."""
+    if sn == NONE:
+        return -1
+    i = find(H, me.nheard, sn)
+    return i if i >= 0 and H[i].epoch == mep else -1
+
+
+@njit(cache=True)
+def fresh(me, H, ht, P, sn: int) -> int:
+    """``_fresh``: heard lately, in my epoch, under my root."""
+    if sn == NONE:
+        return -1
+    i = find(H, me.nheard, sn)
+    if i < 0:
+        return -1
+    if ht[i] >= me.round - P.fresh_rounds and H[i].epoch == me.epoch and my_root(me, H[i]):
+        return i
+    return -1
+
+
+@njit(cache=True)
+def seen_at(me, S, sn: int) -> int:
+    """Index of ``sn`` among the neighbours I know the place of (recalled), -1 if not."""
+    if sn == NONE:
+        return -1
+    for i in range(me.nseen):
+        if S[i].sn == sn:
+            return i
+    return -1
+
+
+@njit(cache=True)
+def in_reach(me, H, S, P, sn: int, strict: bool, sight: bool) -> bool:
+    j = seen_at(me, S, sn)
+    if j < 0:
+        return False
+    if not strict:
+        return True
+    age = me.round - S[j].t
+    if hypot(S[j].x, S[j].y) + age * P.speed > P.safe_link:
+        return False
+    return not (sight and me.sight) or in_sight(me, H, S, P, sn, S[j].x, S[j].y)
+
+
+@njit(cache=True)
+def in_sight(me, H, S, P, sn: int, tx: float, ty: float) -> bool:
+    wide = 2 * P.radius + P.clearance
+    tt = tx * tx + ty * ty
+    r2 = P.sense_range**2
+    for i in range(me.nseen):
+        other = S[i].sn
+        x, y = S[i].x, S[i].y
+        if other == sn or other == me.parent or x * x + y * y > r2:
+            continue
+        k = find(H, me.nheard, other)
+        if k < 0 or not H[k].on_path:
+            continue
+        t = max(0.0, min(1.0, (x * tx + y * ty) / tt)) if tt > 0 else 0.0
+        if hypot(x - t * tx, y - t * ty) < wide:
+            return False
+    return True
+
+
+@njit(cache=True)
+def is_above_of(me, H, ht, P, who: int, x: int) -> bool:
+    """``who in self._ancestors(x)``."""
+    visited = np.empty(me.nheard + 2, np.int64)
+    nv = 0
+    while x != NONE:
+        for v in range(nv):
+            if visited[v] == x:
+                return False
+        if nv == len(visited):
+            return False
+        visited[nv] = x
+        nv += 1
+        if x == who:
+            return True
+        if x == me.sn:
+            return False
+        i = fresh(me, H, ht, P, x)
+        if i < 0:
+            return False
+        x = H[i].parent
+    return False
+
+
+# ---------------------------------------------------------------- recovery
+@njit(cache=True)
+def restart(me, P, epoch: int) -> None:
+    me.epoch = epoch
+    me.root_v, me.root_s, me.dist, me.parent = me.key_v, me.sn, 0, NONE
+    me.stable, me.complete, me.go = 0, False, False
+    me.go_round = -1
+    me.sub_v = me.gmax_v = me.key_v
+    me.sub_s = me.gmax_s = me.sn
+    me.on_path, me.fparent = False, NONE
+    me.req = me.acc = False
+    me.approach = NONE
+    me.sight, me.sight_wait = P.line_of_sight, 0
+    me.seq = me.fresh_seq = 0
+    me.stale = False
+    me.fresh_round = me.round
+    me.hold = me.round + 2
+
+
+@njit(cache=True)
+def attach(me, P, H, i: int) -> None:
+    me.parent, me.root_v, me.root_s, me.dist = H[i].sn, H[i].root_v, H[i].root_s, H[i].dist + 1
+    me.seq = me.fresh_seq = H[i].seq
+    me.fresh_round = me.round
+    me.stale = False
+    me.go = True
+    me.req = me.acc = False
+    me.approach = NONE
+    me.sight = P.line_of_sight
+    me.quiet_until = me.round + 2
+
+
+@njit(cache=True)
+def newest_seq(me, H, ht, P, pi: int) -> int:
+    best = H[pi].seq
+    visited = np.empty(me.nheard + 2, np.int64)
+    visited[0], visited[1] = me.sn, H[pi].sn
+    nv = 2
+    x = H[pi].parent
+    while x != NONE:
+        dup = False
+        for v in range(nv):
+            if visited[v] == x:
+                dup = True
+        if dup or nv == len(visited):
+            break
+        visited[nv] = x
+        nv += 1
+        i = fresh(me, H, ht, P, x)
+        if i < 0:
+            break
+        best = max(best, H[i].seq)
+        x = H[i].parent
+    return best
+
+
+@njit(cache=True)
+def freshness(me, H, ht, S, P, mep: int) -> None:
+    if me.parent == NONE:
+        me.seq += 1
+    else:
+        pi = fresh(me, H, ht, P, me.parent)
+        if pi >= 0:
+            me.seq = newest_seq(me, H, ht, P, pi)
+    if me.seq != me.fresh_seq:
+        me.fresh_seq, me.fresh_round = me.seq, me.round
+    silent = me.round - me.fresh_round
+    me.stale = silent > P.stale_rounds
+    if not me.stale:
+        return
+    best_d, best_sn, best_i = np.inf, NONE, -1
+    for i in range(me.nheard):
+        m = H[i]
+        if m.epoch != mep or not m.go or m.stale:
+            continue
+        if not my_root(me, m):
+            continue
+        if not m.seq > me.seq + P.seq_margin or is_above_of(me, H, ht, P, me.sn, m.parent):
+            continue
+        if not in_reach(me, H, S, P, m.sn, True, False):
+            continue
+        j = seen_at(me, S, m.sn)
+        d = hypot(S[j].x, S[j].y)
+        if best_i < 0 or d < best_d or (d == best_d and m.sn < best_sn):
+            best_d, best_sn, best_i = d, m.sn, i
+    if best_i >= 0:
+        attach(me, P, H, best_i)
+        me.switches += 1
+    elif silent > P.stale_rounds + P.neighbour_timeout:
+        restart(me, P, me.epoch + 1)
+
+
+@njit(cache=True)
+def join(me, H, ht, S, P, mep: int) -> bool:
+    """``_join``: a late robot attaches to the nearest live neighbour."""
+    count = 0
+    for i in range(me.nheard):
+        if H[i].epoch == mep:
+            count += 1
+            if not H[i].go:
+                return False
+    if count == 0 or me.lagging:
+        return False
+    for i in range(me.nheard):
+        if H[i].epoch == mep and key_lt(me.key_v, me.sn, H[i].root_v, H[i].root_s):
+            restart(me, P, me.epoch + 1)
+            return True
+    me.approach = NONE
+    near_d, near_sn = np.inf, NONE
+    best_d, best_i, best_sn = np.inf, -1, NONE
+    for i in range(me.nheard):
+        m = H[i]
+        if m.epoch != mep or m.stale:
+            continue
+        j = seen_at(me, S, m.sn)
+        if j < 0:
+            continue
+        d = hypot(S[j].x, S[j].y)
+        if near_sn == NONE or d < near_d or (d == near_d and m.sn < near_sn):
+            near_d, near_sn = d, m.sn
+        nearer = best_i < 0 or d < best_d or (d == best_d and m.sn < best_sn)
+        if nearer and in_reach(me, H, S, P, m.sn, True, False):
+            best_d, best_i, best_sn = d, i, m.sn
+    if best_i >= 0:
+        attach(me, P, H, best_i)
+        return True
+    if near_sn != NONE:
+        me.approach = near_sn
+    return True
+
+
+# ---------------------------------------------------------------- election
+@njit(cache=True)
+def elect(me, H, ht, S, P, mep: int) -> None:
+    pi = msg(me, H, me.parent, mep)
+    if pi >= 0 and H[pi].go and my_root(me, H[pi]):
+        me.go = True
+        return
+    if pi < 0 and join(me, H, ht, S, P, mep):
+        return
+    if me.round < me.hold:
+        return
+    bv, bs, bd, bsn = me.key_v, me.sn, 0, NONE
+    for i in range(me.nheard):
+        m = H[i]
+        if m.epoch != mep:
+            continue
+        sn = m.sn
+        if m.go and sn != me.parent:
+            continue
+        if seen_at(me, S, sn) < 0 and sn != me.parent:
+            continue
+        cv, cs, cd = m.root_v, m.root_s, m.dist + 1
+        if cv < bv or (
+            cv == bv and (cs < bs or (cs == bs and (cd < bd or (cd == bd and sn < bsn))))
+        ):
+            bv, bs, bd, bsn = cv, cs, cd, sn
+    if bv != me.root_v or bs != me.root_s or bd != me.dist or bsn != me.parent:
+        me.root_v, me.root_s, me.dist, me.parent = bv, bs, bd, bsn
+        me.stable = 0
+    else:
+        me.stable += 1
+    agree = not me.lagging
+    sv, ss = me.key_v, me.sn
+    kids_complete = True
+    count = 0
+    for i in range(me.nheard):
+        m = H[i]
+        if m.epoch != mep:
+            continue
+        count += 1
+        same = my_root(me, m)
+        if not same:
+            agree = False
+        if m.parent == me.sn and same:
+            if key_lt(sv, ss, m.sub_v, m.sub_s):
+                sv, ss = m.sub_v, m.sub_s
+            if not m.complete:
+                kids_complete = False
+    me.sub_v, me.sub_s = sv, ss
+    me.complete = agree and me.stable >= P.settle_rounds and kids_complete
+    if me.parent == NONE and me.complete and count > 0:
+        me.go = True
+        me.gmax_v, me.gmax_s = me.sub_v, me.sub_s
+
+
+# ----------------------------------------------------------- feedback tree
+@njit(cache=True)
+def feedback(me, H, mep: int) -> None:
+    sv, ss = me.key_v, me.sn
+    for i in range(me.nheard):
+        m = H[i]
+        if my_child(me, m, mep) and key_lt(sv, ss, m.sub_v, m.sub_s):
+            sv, ss = m.sub_v, m.sub_s
+    me.sub_v, me.sub_s = sv, ss
+    if me.parent == NONE:
+        me.gmax_v, me.gmax_s = sv, ss
+        me.dist = 0
+    else:
+        pi = msg(me, H, me.parent, mep)
+        if pi >= 0:
+            if key_lt(H[pi].gmax_v, H[pi].gmax_s, sv, ss):
+                me.gmax_v, me.gmax_s = sv, ss
+            else:
+                me.gmax_v, me.gmax_s = H[pi].gmax_v, H[pi].gmax_s
+            me.dist = H[pi].dist + 1
+    me.on_path = me.sub_v == me.gmax_v and me.sub_s == me.gmax_s
+    me.fparent = NONE
+    if me.on_path and not (me.key_v == me.gmax_v and me.sn == me.gmax_s):
+        for i in range(me.nheard):
+            m = H[i]
+            if my_child(me, m, mep) and m.sub_v == me.gmax_v and m.sub_s == me.gmax_s:
+                me.fparent = m.sn
+                break
+
+
+# -------------------------------------------------------------- operations
+@njit(cache=True)
+def peer(me, H, sn: int, mep: int) -> int:
+    i = msg(me, H, sn, mep)
+    if i >= 0 and H[i].go and my_root(me, H[i]):
+        return i
+    return -1
+
+
+@njit(cache=True)
+def candidates(me, H, S, P, mep: int, strict: bool, ops, targets) -> int:
+    """``_candidates`` into ``ops`` / ``targets``, in order of preference; their count."""
+    k = 0
+    pi = peer(me, H, me.parent, mep)
+    if pi < 0 or not H[pi].on_path:
+        return 0
+    pv, ps = H[pi].key_v, H[pi].sn
+    gi = peer(me, H, H[pi].parent, mep) if H[pi].parent != NONE else -1
+    grand_ok = gi >= 0 and H[gi].on_path and in_reach(me, H, S, P, H[gi].sn, strict, True)
+    if me.on_path:
+        if grand_ok and (key_lt(pv, ps, H[gi].key_v, H[gi].sn) or key_lt(me.key_v, me.sn, pv, ps)):
+            ops[k], targets[k] = DELETE, H[gi].sn
+            k += 1
+        # insertions, largest key first
+        last_v, last_s = np.inf, 0
+        while True:
+            bi = -1
+            for i in range(me.nheard):
+                s = H[i]
+                if s.epoch != mep or s.sn == me.sn or s.parent != me.parent or not s.go:
+                    continue
+                if not my_root(me, s) or s.on_path:
+                    continue
+                if not (key_lt(pv, ps, s.key_v, s.sn) and key_lt(s.key_v, s.sn, me.key_v, me.sn)):
+                    continue
+                if not key_lt(s.key_v, s.sn, last_v, last_s) and last_v != np.inf:
+                    continue
+                if bi < 0 or key_lt(H[bi].key_v, H[bi].sn, s.key_v, s.sn):
+                    bi = i
+            if bi < 0:
+                break
+            last_v, last_s = H[bi].key_v, H[bi].sn
+            if in_reach(me, H, S, P, H[bi].sn, strict, True):
+                ops[k], targets[k] = INSERT, H[bi].sn
+                k += 1
+    else:
+        if grand_ok and key_lt(me.key_v, me.sn, pv, ps):
+            ops[k], targets[k] = NAV_MIN, H[gi].sn
+            k += 1
+        if key_lt(pv, ps, me.key_v, me.sn):
+            for i in range(me.nheard):
+                s = H[i]
+                if s.epoch != mep or s.sn == me.sn or s.parent != me.parent or not s.go:
+                    continue
+                if not my_root(me, s):
+                    continue
+                if (
+                    s.on_path
+                    and key_lt(s.key_v, s.sn, me.key_v, me.sn)
+                    and in_reach(me, H, S, P, s.sn, strict, True)
+                ):
+                    ops[k], targets[k] = NAV_MAX, s.sn
+                    k += 1
+    return k
+
+
+@njit(cache=True)
+def choose(me, H, S, P, mep: int):
+    """``_choose``: (found, op, target); sets ``approach`` to a partner out of reach."""
+    ops = np.empty(me.nheard + 1, np.int64)
+    targets = np.empty(me.nheard + 1, np.int64)
+    k = candidates(me, H, S, P, mep, True, ops, targets)
+    for c in range(k):
+        ti = msg(me, H, targets[c], mep)
+        if ti >= 0 and not H[ti].requesting:
+            return True, ops[c], targets[c]
+    if me.sight:
+        # ``_blocked``: held up only by the line-of-sight rule, go ahead after a while
+        me.sight = False
+        k = candidates(me, H, S, P, mep, True, ops, targets)
+        first = -1
+        for c in range(k):
+            if not H[msg(me, H, targets[c], mep)].requesting:
+                first = c
+                break
+        if first < 0:
+            me.sight, me.sight_wait = True, 0
+        else:
+            me.sight_wait += 1
+            if me.sight_wait <= P.sight_patience:
+                me.sight = True
+            else:
+                me.sight_wait = 0
+                return True, ops[first], targets[first]
+    k = candidates(me, H, S, P, mep, False, ops, targets)
+    if k > 0:
+        me.approach = targets[0]
+    return False, 0, NONE
+
+
+@njit(cache=True)
+def valid(me, H, ht, S, P, mep: int, op: int, target: int) -> bool:
+    if op == REATTACH:
+        i = fresh(me, H, ht, P, target)
+        return i >= 0 and H[i].go and in_reach(me, H, S, P, target, True, False)
+    if op == JUMP:
+        return False  # the paper's rule never jumps
+    ops = np.empty(me.nheard + 1, np.int64)
+    targets = np.empty(me.nheard + 1, np.int64)
+    k = candidates(me, H, S, P, mep, True, ops, targets)
+    found = False
+    for c in range(k):
+        found = found or (ops[c] == op and targets[c] == target)
+    return found
+
+
+@njit(cache=True)
+def can_accept(me, H, ht, S, P, mep: int, i: int) -> bool:
+    m = H[i]
+    if not (m.go and my_root(me, m)) or m.sn == me.parent:
+        return False
+    if not in_reach(me, H, S, P, m.sn, True, False):
+        return False
+    op = m.request_op
+    if op == REATTACH:
+        return True
+    if op in (INSERT, NAV_MAX):
+        return me.parent != NONE and m.parent == me.parent
+    if op == JUMP:
+        return (
+            me.on_path
+            and not m.on_path
+            and key_lt(m.sub_v, m.sub_s, me.gmax_v, me.gmax_s)
+            and key_lt(me.key_v, me.sn, m.key_v, m.sn)
+            and m.sn != me.parent
+            and m.sn != me.fparent
+            and not is_above_of(me, H, ht, P, m.sn, me.parent)
+        )
+    if op in (DELETE, NAV_MIN):
+        pi = msg(me, H, m.parent, mep)
+        return pi >= 0 and H[pi].parent == me.sn and not H[pi].requesting
+    return False
+
+
+@njit(cache=True)
+def handshake(me, H, ht, S, P, mep: int, draws) -> None:
+    switched = False
+    if me.req:
+        ti = msg(me, H, me.req_target, mep)
+        if ti >= 0 and H[ti].accept_to == me.sn and H[ti].accept_id == me.req_rid:
+            me.req = False
+            safe = not is_above_of(me, H, ht, P, me.sn, H[ti].parent)
+            if safe and valid(me, H, ht, S, P, mep, me.req_op, me.req_target):
+                me.parent = me.req_target
+                me.switches += 1
+                switched = True
+            me.sight = P.line_of_sight
+            me.quiet_until = me.round + 2
+        elif me.round - me.req_since > P.handshake_timeout:
+            me.req = False
+            me.sight = P.line_of_sight
+            me.quiet_until = me.round + 1 + draws[me.draw]
+            me.draw += 1
+    if me.acc:
+        ci = msg(me, H, me.acc_child, mep)
+        gone = ci < 0 or H[ci].request_to != me.sn or H[ci].request_id != me.acc_rid
+        if gone or me.round - me.acc_since > 4 * P.handshake_timeout:
+            me.acc = False
+    if switched or me.req or me.acc:
+        return
+    best = -1
+    for i in range(me.nheard):
+        m = H[i]
+        if m.epoch != mep or m.request_to != me.sn:
+            continue
+        if best >= 0 and H[best].sn < m.sn:
+            continue
+        if can_accept(me, H, ht, S, P, mep, i):
+            best = i
+    if best >= 0:
+        me.acc, me.acc_child, me.acc_rid, me.acc_since = (
+            True,
+            H[best].sn,
+            H[best].request_id,
+            me.round,
+        )
+        me.accepted_at = me.round
+        return
+    me.approach = NONE
+    if me.round < me.quiet_until or me.parent == NONE:
+        return
+    found, op, target = choose(me, H, S, P, mep)
+    if found:
+        me.req, me.req_target, me.req_op = True, target, op
+        me.req_rid = me.req_since = me.round

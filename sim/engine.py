@@ -1,0 +1,213 @@
+"""The array engine: every robot's memory as rows of arrays, one compiled call a round.
+
+It runs the paper's rule with avoidance ``none`` or ``fgm`` (``controllers/arrays``), with
+the same decisions as the object controllers; other rules and filters run on objects
+(``controllers/robot.py``). The simulator hands it the round's messages and readings; each
+robot's kernel gets only its own rows of them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from controllers.arrays.records import MESSAGE, SEEN, STATE, new_state
+from controllers.arrays.robot import copy_blocks, move_blocks, slots_needed, swarm_round
+from controllers.params import RobotParams
+from sim.bus import RecordDelivery
+from sim.sensing import Sensed
+
+DRAWS = 64  # random draws kept ahead per robot (it takes at most one a round)
+
+
+class EngineError(ValueError):
+    """The array engine was asked for a rule or avoidance it does not run."""
+
+
+def supports(rule: str, avoidance: str) -> bool:
+    """Whether the array engine runs this rule and avoidance method."""
+    return rule == "paper" and avoidance in ("none", "fgm")
+
+
+class ArrayEngine:
+    """Rows in the order of ``ids``; robots come and go between rounds.
+
+    What a robot remembers of others (heard messages, neighbours' places) lives in a block
+    of a shared pool, as long as that robot needs: a robot in a crowd hears a hundred
+    senders in a neighbour timeout, one on the edge a handful. A block that fills up moves
+    to the end of the pool at twice the size; the pool is packed again when a third of it
+    is left behind.
+    """
+
+    def __init__(self, params: RobotParams, P: np.ndarray, capacity: int = 16) -> None:
+        self.params = params
+        self.P = P
+        self.first = capacity
+        self.ids: list[int] = []
+        self.state = np.zeros(0, STATE)
+        self.draws = np.zeros((0, DRAWS), np.int64)
+        self.rngs: list[np.random.Generator] = []
+        self.out = np.zeros(0, MESSAGE)
+        self.start = np.zeros(0, np.int64)  # each robot's block in the pool
+        self.cap = np.zeros(0, np.int64)
+        self.heard = np.zeros(0, MESSAGE)  # the pool: heard messages ...
+        self.heard_t = np.zeros(0, np.int32)  # ... the rounds they were heard ...
+        self.seen = np.zeros(0, SEEN)  # ... and neighbours' last known places
+        self.end = 0  # the pool is used up to here
+        self._new: list[tuple[np.ndarray, np.ndarray]] = []  # rows added since last round
+        self.moves = self.packs = 0  # blocks moved to the end, and times the pool was packed
+
+    # ---------------------------------------------------------------- rows
+    def add(self, rid: int, value: float, rng: np.random.Generator) -> None:
+        row = new_state(rid, value, self.params)
+        self.ids.append(rid)
+        self.rngs.append(rng)
+        self._new.append((row, rng.integers(0, 4, size=(1, DRAWS))))
+
+    def _flush(self) -> None:
+        """Rows added since the last round join the arrays in one go."""
+        if not self._new:
+            return
+        rows, draws = zip(*self._new, strict=True)
+        k = len(rows)
+        self._new = []
+        self.state = np.concatenate([self.state, *rows])
+        self.draws = np.concatenate([self.draws, *draws])
+        self.start = np.concatenate([self.start, np.full(k, -1, np.int64)])
+        self.cap = np.concatenate([self.cap, np.zeros(k, np.int64)])
+        self.out = np.zeros(len(self.ids), MESSAGE)
+        fresh = np.arange(len(self.ids) - k, len(self.ids))
+        self._place(fresh, np.full(k, self.first, np.int64))
+
+    def remove(self, rid: int) -> None:
+        self._flush()
+        k = self.ids.index(rid)
+        del self.ids[k]
+        del self.rngs[k]
+        for name in ("state", "draws", "start", "cap"):
+            setattr(self, name, np.delete(getattr(self, name), k, axis=0))
+        self.out = np.zeros(len(self.ids), MESSAGE)
+
+    def _place(self, rows: np.ndarray, caps: np.ndarray) -> None:
+        """New blocks of ``caps`` slots for ``rows`` at the end of the pool, with what
+        they held; the pool is packed first when a third of it is left behind."""
+        live = int(self.cap.sum()) - int(self.cap[rows].sum())
+        if 2 * self.end > 3 * (live + int(caps.sum())) and self.end > 64:
+            self._pack()
+        need = self.end + int(caps.sum())
+        if need > len(self.heard):
+            size = max(need, len(self.heard) * 5 // 4)
+            for name in ("heard", "heard_t", "seen"):
+                old = getattr(self, name)
+                new = np.zeros(size, old.dtype)
+                new[: self.end] = old[: self.end]
+                setattr(self, name, new)
+        starts = self.end + np.concatenate([[0], np.cumsum(caps)[:-1]])
+        move_blocks(self.heard, self.heard_t, self.seen, self.start[rows], starts, self.cap[rows])
+        self.moves += int((self.start[rows] >= 0).sum())
+        self.start[rows] = starts
+        self.cap[rows] = caps
+        self.end = need
+
+    def _pack(self) -> None:
+        starts = np.concatenate([[0], np.cumsum(self.cap)[:-1]]).astype(np.int64)
+        heard = np.zeros(len(self.heard), MESSAGE)
+        heard_t = np.zeros(len(self.heard), np.int32)
+        seen = np.zeros(len(self.heard), SEEN)
+        copy_blocks(
+            self.heard, self.heard_t, self.seen, self.start, heard, heard_t, seen, starts, self.cap
+        )
+        self.heard, self.heard_t, self.seen = heard, heard_t, seen
+        self.start = starts
+        self.end = int(self.cap.sum())
+        self.packs += 1
+
+    # --------------------------------------------------------------- round
+    def round(
+        self,
+        ids: list[int],
+        delivery: RecordDelivery,
+        sensed: Sensed,
+        walls: np.ndarray,
+        wall_ptr: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Every robot's commanded step (own frame) and whether it waited; the messages
+        they send are then in ``out``."""
+        self._flush()
+        if ids != self.ids:
+            raise RuntimeError("engine rows out of step with the world's robots")
+        n = len(ids)
+        st = self.state
+        need = slots_needed(
+            st,
+            self.heard,
+            self.seen,
+            self.start,
+            delivery.inbox,
+            delivery.ptr,
+            sensed.nb_ids,
+            sensed.nb_ptr,
+        )
+        full = np.flatnonzero(need > self.cap)
+        if len(full):
+            self._place(full, np.maximum(need[full], 2 * self.cap[full]))
+        for k in np.flatnonzero(st["draw"] >= DRAWS).tolist():
+            self.draws[k] = self.rngs[k].integers(0, 4, size=DRAWS)
+            st["draw"][k] = 0
+        steps = np.zeros((n, 2))
+        waited = np.zeros(n, dtype=np.bool_)
+        swarm_round(
+            st,
+            self.heard,
+            self.heard_t,
+            self.seen,
+            self.start,
+            self.cap,
+            self.P[0],
+            delivery.inbox,
+            delivery.ptr,
+            sensed.nb_ids,
+            sensed.nb_xy,
+            sensed.nb_ptr,
+            sensed.discs,
+            sensed.disc_ptr,
+            walls,
+            wall_ptr,
+            self.draws,
+            self.out,
+            steps,
+            waited,
+        )
+        return steps, waited
+
+    @property
+    def nbytes(self) -> int:
+        """Memory the engine holds: state, pool and draws."""
+        return sum(a.nbytes for a in (self.state, self.heard, self.heard_t, self.seen, self.draws))
+
+
+class RowView:
+    """One robot of the array engine, read as a controller is read (``sim.robots[rid].brain``)."""
+
+    def __init__(self, engine: ArrayEngine, rid: int) -> None:
+        self._engine = engine
+        self.sn = rid
+
+    @property
+    def brain(self) -> RowView:
+        return self
+
+    def _row(self):
+        self._engine._flush()
+        return self._engine.state[self._engine.ids.index(self.sn)]
+
+    def __getattr__(self, name: str):
+        r = self._row()
+        if name in ("root", "sub_max", "gmax"):
+            f = {"root": "root", "sub_max": "sub", "gmax": "gmax"}[name]
+            return (float(r[f + "_v"]), int(r[f + "_s"]))
+        if name == "key":
+            return (float(r["key_v"]), self.sn)
+        if name in STATE.names:
+            v = r[name]
+            return v.item()
+        raise AttributeError(name)
