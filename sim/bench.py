@@ -16,18 +16,20 @@ from sim.loop import Simulation, collector_paused
 from sim.world import World
 
 
-def bench_scenario(n: int, seed: int = 0, avoidance: str = "none") -> sc.Scenario:
+def bench_scenario(
+    n: int, seed: int = 0, avoidance: str = "none", rule: str | None = None
+) -> sc.Scenario:
     side = 100.0 * math.sqrt(n / 60.0)  # constant density: the paper's 60 robots in 100 x 100
-    return sc.from_dict(
-        {
-            "name": f"bench-{n}",
-            "seed": seed,
-            "world": {"size": [side, side]},
-            "robots": {"count": n, "fit_line": False},
-            "avoidance": {"method": avoidance},
-        },
-        source=f"bench-{n}",
-    )
+    doc: dict = {
+        "name": f"bench-{n}",
+        "seed": seed,
+        "world": {"size": [side, side]},
+        "robots": {"count": n, "fit_line": False},
+        "avoidance": {"method": avoidance},
+    }
+    if rule is not None:
+        doc["sorting"] = {"rule": rule}
+    return sc.from_dict(doc, source=f"bench-{n}")
 
 
 def bare_pymunk(sim: Simulation, rounds: int, rng: np.random.Generator) -> float:
@@ -65,9 +67,9 @@ def peak_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
-def measure(n: int, avoidance: str, rounds: int) -> dict:
+def measure(n: int, avoidance: str, rounds: int, rule: str | None = None) -> dict:
     """One row: ``rounds`` rounds after the election, and bare pymunk on the same discs."""
-    sim = Simulation(bench_scenario(n, avoidance=avoidance))
+    sim = Simulation(bench_scenario(n, avoidance=avoidance, rule=rule))
     with collector_paused():  # as in ``Simulation.run``
         while sim.election_round is None and sim.round < 2000:
             sim.step()
@@ -85,6 +87,8 @@ def measure(n: int, avoidance: str, rounds: int) -> dict:
     return {
         "n": n,
         "avoidance": avoidance,
+        "rule": sim.scenario.sorting.rule,
+        "engine": "arrays" if sim.engine is not None else "objects",
         "rounds": rounds,
         "robot_rounds_per_s": round(rr / wall, 1),
         "us_per_robot_round": round(per, 3),
@@ -121,37 +125,52 @@ def physics_only(n: int, rounds: int) -> dict:
     }
 
 
+def _fresh(fn, *args) -> dict:
+    """``fn(*args)`` in a process of its own, so that each row's peak memory is its own."""
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as pool:
+        return pool.submit(fn, *args).result()
+
+
 def main(
     sizes: list[int],
     rounds: int,
     avoidances: list[str] | None = None,
     json_out: str | None = None,
     physics: list[int] | None = None,
+    rules: list[str] | None = None,
 ) -> int:
     avoidances = avoidances or ["none", "fgm"]
-    print(f"rounds per size: {rounds} (after the election, so robots move)")
+    rules = rules or ["slots", "paper"]
+    print(f"rounds per size: {rounds} (after the election, so robots move); a process per row")
     print(
-        f"{'n':>6} {'avoidance':>9} {'robot-rounds/s':>15} {'us/robot-round':>15} "
-        f"{'vs n=' + str(sizes[0]):>8} {'physics':>8} {'controllers':>12} "
-        f"{'bare pymunk us/rr':>18} {'ratio':>6} {'neighbours':>10} {'peak MB':>8}"
+        f"{'n':>6} {'rule':>5} {'avoidance':>9} {'engine':>7} {'robot-rounds/s':>15} "
+        f"{'us/robot-round':>15} {'vs n=' + str(sizes[0]):>8} {'physics':>8} "
+        f"{'controllers':>12} {'bare pymunk us/rr':>18} {'ratio':>6} {'neighbours':>10} "
+        f"{'peak MB':>8}"
     )
     rows = []
-    for avoidance in avoidances:
-        base = None
-        for n in sizes:
-            row = measure(n, avoidance, rounds)
-            rows.append(row)
-            per = row["us_per_robot_round"]
-            base = base or per
-            print(
-                f"{n:>6} {avoidance:>9} {row['robot_rounds_per_s']:>15.0f} {per:>15.1f} "
-                f"{per / base:>8.2f} {row['physics_share']:>8.0%} "
-                f"{row['controllers_share']:>12.0%} "
-                f"{row['bare_pymunk_us_per_robot_round']:>18.2f} {row['ratio_to_bare']:>6.1f} "
-                f"{row['neighbours']:>10.1f} {row['peak_rss_mb']:>8.0f}"
-            )
+    for rule in rules:
+        for avoidance in avoidances:
+            base = None
+            for n in sizes:
+                row = _fresh(measure, n, avoidance, rounds, rule)
+                rows.append(row)
+                per = row["us_per_robot_round"]
+                base = base or per
+                print(
+                    f"{n:>6} {rule:>5} {avoidance:>9} {row['engine']:>7} "
+                    f"{row['robot_rounds_per_s']:>15.0f} {per:>15.1f} {per / base:>8.2f} "
+                    f"{row['physics_share']:>8.0%} {row['controllers_share']:>12.0%} "
+                    f"{row['bare_pymunk_us_per_robot_round']:>18.2f} "
+                    f"{row['ratio_to_bare']:>6.1f} {row['neighbours']:>10.1f} "
+                    f"{row['peak_rss_mb']:>8.0f}",
+                    flush=True,
+                )
     for n in physics or []:
-        row = physics_only(n, rounds)
+        row = _fresh(physics_only, n, rounds)
         rows.append(row)
         print(
             f"{n:>6} {'physics':>9} {row['robot_rounds_per_s']:>15.0f} "

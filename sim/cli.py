@@ -51,6 +51,7 @@ def _parser() -> argparse.ArgumentParser:
         "--physics-only", default="", help="sizes stepped by pymunk alone, e.g. 100000"
     )
     bench.add_argument("--json", help="write the rows here as JSON")
+    bench.add_argument("--rule", default="slots,paper", help="comma-separated: slots, paper")
     bench.add_argument(
         "--render", action="store_true", help="instead: the cost of a GIF on paper-60, 1000 rounds"
     )
@@ -249,7 +250,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             if min(sizes) < 2:
                 raise ScenarioError("bench", "sizes >= 2", "--sizes")
             methods = parse_methods(args.avoidance)
-            return bench_main(sizes, args.rounds, methods, args.json, physics)
+            rules = [r.strip() for r in args.rule.split(",") if r.strip()]
+            if not rules or not set(rules) <= {"paper", "slots"}:
+                raise ScenarioError("bench", "a comma list of paper, slots", "--rule")
+            return bench_main(sizes, args.rounds, methods, args.json, physics, rules)
         if args.command == "table1":
             from sim.table1 import main as table1_main
 

@@ -8,15 +8,31 @@ robot's kernel gets only its own rows of them.
 
 from __future__ import annotations
 
+import multiprocessing
+import threading
+
+import numba
 import numpy as np
 
+from controllers.arrays import robot as kernels
 from controllers.arrays.records import MESSAGE, SEEN, STATE, new_state
-from controllers.arrays.robot import copy_blocks, move_blocks, slots_needed, swarm_round
+from controllers.arrays.robot import copy_blocks, move_blocks
 from controllers.params import RobotParams
 from sim.bus import RecordDelivery
 from sim.sensing import Sensed
 
 DRAWS = 64  # random draws kept ahead per robot (it takes at most one a round)
+
+
+def on_every_core() -> bool:
+    """Whether a round may use every core: only in the main thread of a process that no
+    pool started. Numba's default thread pool must not be entered by two threads at once
+    (a threaded Dask worker), and processes of a pool already share the cores."""
+    return (
+        threading.current_thread() is threading.main_thread()
+        and multiprocessing.parent_process() is None
+        and numba.get_num_threads() > 1
+    )
 
 
 class EngineError(ValueError):
@@ -55,6 +71,7 @@ class ArrayEngine:
         self.end = 0  # the pool is used up to here
         self._new: list[tuple[np.ndarray, np.ndarray]] = []  # rows added since last round
         self.moves = self.packs = 0  # blocks moved to the end, and times the pool was packed
+        self.wide: bool | None = None  # every core (None: where ``on_every_core``)
 
     # ---------------------------------------------------------------- rows
     def add(self, rid: int, value: float, rng: np.random.Generator) -> None:
@@ -137,7 +154,12 @@ class ArrayEngine:
             raise RuntimeError("engine rows out of step with the world's robots")
         n = len(ids)
         st = self.state
-        need = slots_needed(
+        wide = on_every_core() if self.wide is None else self.wide
+        locate_all = kernels.locate_all_parallel if wide else kernels.locate_all
+        swarm_round = kernels.swarm_round_parallel if wide else kernels.swarm_round
+        heard_at = np.empty(len(delivery.inbox), np.int64)
+        seen_at = np.empty(len(sensed.nb_ids), np.int64)
+        need = locate_all(
             st,
             self.heard,
             self.seen,
@@ -146,9 +168,11 @@ class ArrayEngine:
             delivery.ptr,
             sensed.nb_ids,
             sensed.nb_ptr,
+            heard_at,
+            seen_at,
         )
         full = np.flatnonzero(need > self.cap)
-        if len(full):
+        if len(full):  # blocks move, but what they hold keeps its place within them
             self._place(full, np.maximum(need[full], 2 * self.cap[full]))
         for k in np.flatnonzero(st["draw"] >= DRAWS).tolist():
             self.draws[k] = self.rngs[k].integers(0, 4, size=DRAWS)
@@ -162,7 +186,7 @@ class ArrayEngine:
             self.seen,
             self.start,
             self.cap,
-            self.P[0],
+            self.P,
             delivery.inbox,
             delivery.ptr,
             sensed.nb_ids,
@@ -176,6 +200,8 @@ class ArrayEngine:
             self.out,
             steps,
             waited,
+            heard_at,
+            seen_at,
         )
         return steps, waited
 
@@ -211,3 +237,27 @@ class RowView:
             v = r[name]
             return v.item()
         raise AttributeError(name)
+
+
+def warm_up() -> None:
+    """Compile every kernel, on one core and on all, and cache it, before processes start
+    that would otherwise compile them side by side (a test run, a sweep's pool): numba's
+    cache of multi-core kernels is not safe to write from two processes at once."""
+    from controllers.arrays import one
+    from controllers.readings import Readings
+    from sim import scenario as sc
+    from sim.loop import Simulation
+
+    s = sc.from_dict(
+        {"robots": {"count": 6}, "sorting": {"rule": "paper"}, "avoidance": {"method": "fgm"}}
+    )
+    for wide in (False, True):
+        sim = Simulation(s, engine="arrays")
+        assert sim.engine is not None
+        sim.engine.first = 1  # blocks fill, move and are packed
+        sim.engine.wide = wide
+        for _ in range(3):
+            sim.step()
+    robot = one.OneRobot(0, 1.0, sim.params, np.random.default_rng(0))
+    robot.step([], Readings({}))
+    robot.command([], Readings({}))

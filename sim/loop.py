@@ -13,7 +13,6 @@ import numpy as np
 
 from controllers.arrays.records import MESSAGE, params_record
 from controllers.avoidance import make_filter
-from controllers.messages import NONE
 from controllers.orca import OrcaParams
 from controllers.params import AvoidanceParams, Hardware, RobotParams, SortingParams
 from controllers.readings import Segment
@@ -155,6 +154,8 @@ class Simulation:
         self._was_connected = True
         self._events = sorted(s.events, key=lambda e: e.round)
         self._path: list[int] = []
+        self._order_for: list[int] | None = None  # the ids that ``_order`` sorts
+        self._order = np.zeros(0, np.int64)
         self.line: dict[str, float | int | bool | None] = {}
         self.line_round: int | None = None
         self.timing = dict.fromkeys(("sensing", "controllers", "bus", "physics", "metrics"), 0.0)
@@ -302,12 +303,14 @@ class Simulation:
         pairs = neighbour_pairs(pos, reach)
         if len(pairs):
             d = np.hypot(*(pos[pairs[:, 0]] - pos[pairs[:, 1]]).T)
+            self._dist = d
             comm = np.flatnonzero(d <= p.hardware.comm_range)
             comm_pairs = pairs[comm]
             close = pairs[d <= 2 * p.hardware.radius + 4 * p.hardware.speed]
         else:
             comm_pairs = close = pairs
             comm = np.empty(0, dtype=np.intp)
+            self._dist = np.empty(0)
         connected = metrics.connected(len(ids), comm_pairs)
         if self._was_connected and not connected:
             self.disconnections += 1
@@ -354,9 +357,9 @@ class Simulation:
 
     def _sense(self, ids, pos, heads, pairs, heard) -> Sensed:
         hw = self.params.hardware
-        noise = self.scenario.sensing.noise
+        noise, rng = self.scenario.sensing.noise, self._sense_rng
         return sense_arrays(
-            ids, pos, heads, pairs, hw.comm_range, hw.sense_range, noise, self._sense_rng, heard
+            ids, pos, heads, pairs, hw.comm_range, hw.sense_range, noise, rng, heard, self._dist
         )
 
     def _engine_round(self, ids, pos, heads, pairs, comm) -> tuple:
@@ -395,45 +398,55 @@ class Simulation:
                 )
         return out
 
+    def _key_order(self, ids: list[int]) -> np.ndarray:
+        """Rows of ``ids`` by key, smallest first; kept until robots come or go."""
+        if self._order_for != ids:
+            vals = np.array([self.values[rid] for rid in ids], dtype=float)
+            self._order = np.lexsort((np.asarray(ids), vals))
+            self._order_for = list(ids)
+        return self._order
+
     def _measure(self, ids: list[int], pos: np.ndarray, moved: np.ndarray) -> RoundInfo:
         if self.engine is not None:
-            go = self.engine.state["go"].tolist()
+            go = self.engine.state["go"]
+            parent = self.engine.state["parent"]
         else:
-            go = [self.robots[rid].brain.go for rid in ids]  # type: ignore[union-attr]
-        electing = not all(go)
+            brains = [self.robots[rid].brain for rid in ids]
+            go = np.array([b.go for b in brains], dtype=bool)  # type: ignore[union-attr]
+            parent = np.array([b.parent for b in brains], dtype=np.int64)  # type: ignore[union-attr]
+        electing = not bool(go.all())
         if self.election_round is None and not electing:
             self.election_round = self.round
-        parents = self.parents()
-        keys = self.keys()
-        if any(go) and not metrics.is_one_tree(parents):
+        id_arr = np.asarray(ids, dtype=np.int64)
+        prow = metrics.parent_rows(id_arr, parent)
+        roots, reach, cycle = metrics.tree_shape(prow)
+        if go.any() and not (roots == 1 and reach):
             self.tree_violations += 1
-            if metrics.has_cycle(parents):
+            if cycle:
                 self.tree_cycles += 1
-        index = {rid: i for i, rid in enumerate(ids)}
-        edges = [(index[r], index[q]) for r, q in parents.items() if q != NONE and q in index]
-        broken: set[int] = set()
-        if edges:
-            e = np.array(edges)
-            long = np.hypot(*(pos[e[:, 0]] - pos[e[:, 1]]).T) > self.params.hardware.comm_range
-            broken = {ids[i] for i in e[long, 0].tolist()}
+        child = np.flatnonzero(prow >= 0)
+        gap = pos[child] - pos[prow[child]]
+        long = np.hypot(gap[:, 0], gap[:, 1]) > self.params.hardware.comm_range
+        broken = set(id_arr[child[long]].tolist())
         self.tree_breaks += len(broken - self._broken)
         self._broken = broken
-        self._path = metrics.main_path(parents, keys)
-        is_sorted = metrics.is_sorted(self._path, keys)
+        order = self._key_order(ids)
+        path = metrics.path_rows(prow, int(order[-1])) if len(ids) else np.zeros(0, np.int64)
+        self._path = id_arr[path].tolist()
+        is_sorted = len(path) == len(ids) and bool(np.array_equal(path, order))
         if is_sorted and self.sorted_round is None:
             self.sorted_round = self.round
-        by_id = {rid: pos[index[rid]] for rid in ids}
         converged = False
         tol = self.scenario.stop.tolerance
         if is_sorted:
-            errs = self._goal_errors(by_id)
+            errs = self._goal_errors(dict(zip(ids, pos, strict=True)))
             converged = bool(np.all(errs <= tol))
             if self.scenario.sorting.rule == "slots" and len(moved):
                 # a robot still stepping toward its slot has not converged: so a converged
                 # run also ends with its line formed (SPEC §4.5)
                 converged = converged and float(moved.max()) < tol
         self.converged = converged
-        self._measure_line(keys, by_id, is_sorted, moved)
+        self._measure_line(pos[order], is_sorted, moved)
         return RoundInfo(
             self.round,
             float(moved.max()) if len(moved) else 0.0,
@@ -450,10 +463,10 @@ class Simulation:
             return metrics.slot_errors(self._path, pos)
         return metrics.goal_errors(self._path, pos)
 
-    def _measure_line(self, keys, pos: dict[int, np.ndarray], is_sorted: bool, moved) -> None:
-        """SPEC §4.5: the live robots against the segment between the true min and max."""
-        by_key = sorted(keys, key=keys.__getitem__)
-        m = metrics.line_measures(by_key, pos)
+    def _measure_line(self, by_key: np.ndarray, is_sorted: bool, moved) -> None:
+        """SPEC §4.5: the live robots against the segment between the true min and max;
+        ``by_key``: their true positions, smallest key first."""
+        m = metrics.line_measures_of(by_key)
         s = self.scenario.stop
         tol = s.line_tolerance if s.line_tolerance is not None else self.scenario.robots.radius
         settled = bool(len(moved) == 0 or float(moved.max()) < s.tolerance)

@@ -6,56 +6,95 @@ import itertools
 import math
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
+from numba import njit
 
 NONE = -1
 
 
+def parent_rows(ids: np.ndarray, parents: np.ndarray) -> np.ndarray:
+    """Each robot's parent as a row of ``ids``: -1 for none (a root), -2 for a parent
+    that is not among ``ids``."""
+    if len(ids) == 0:
+        return np.zeros(0, np.int64)
+    order = np.argsort(ids, kind="stable")
+    at = np.minimum(np.searchsorted(ids[order], parents), len(ids) - 1)
+    found = ids[order][at] == parents
+    return np.where(found, order[at], np.where(parents == NONE, -1, -2)).astype(np.int64)
+
+
+@njit(cache=True)
+def tree_shape(prow: np.ndarray) -> tuple[int, bool, bool]:
+    """(roots, every robot reaches a root, some pointers close a cycle) of the parent
+    rows of ``parent_rows``."""
+    n = len(prow)
+    state = np.zeros(n, np.int8)  # 0 not seen, 1 on this walk, 2 reaches a root, 3 does not
+    trail = np.empty(n, np.int64)
+    roots, cycle = 0, False
+    for i in range(n):
+        if prow[i] == -1:
+            roots += 1
+    for start in range(n):
+        k, node = 0, start
+        while node >= 0 and state[node] == 0:
+            state[node] = 1
+            trail[k] = node
+            k += 1
+            node = prow[node]
+        if node == -1:
+            ok = True
+        elif node == -2:
+            ok = False
+        elif state[node] == 1:
+            ok, cycle = False, True
+        else:
+            ok = state[node] == 2
+        for j in range(k):
+            state[trail[j]] = 2 if ok else 3
+    reach = True
+    for i in range(n):
+        reach = reach and state[i] == 2
+    return roots, reach, cycle
+
+
+@njit(cache=True)
+def path_rows(prow: np.ndarray, end: int) -> np.ndarray:
+    """Rows from the root down to ``end`` along parent rows (stops at a cycle)."""
+    seen = np.zeros(len(prow), np.bool_)
+    chain = np.empty(len(prow), np.int64)
+    k, node = 0, end
+    while node >= 0 and not seen[node]:
+        seen[node] = True
+        chain[k] = node
+        k += 1
+        node = prow[node]
+    return chain[:k][::-1].copy()
+
+
+def _rows_of(parents: dict[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    ids = np.fromiter(parents, dtype=np.int64, count=len(parents))
+    ps = np.fromiter(parents.values(), dtype=np.int64, count=len(parents))
+    return ids, parent_rows(ids, ps)
+
+
 def main_path(parents: dict[int, int], keys: dict[int, tuple[float, int]]) -> list[int]:
     """Ids from the root to the true maximum along parent pointers (stops at a cycle)."""
-    node = max(keys, key=keys.__getitem__)
-    chain: list[int] = []
-    seen: set[int] = set()
-    while node != NONE and node in parents and node not in seen:
-        seen.add(node)
-        chain.append(node)
-        node = parents[node]
-    return chain[::-1]
+    top = max(keys, key=keys.__getitem__)
+    if top not in parents:
+        return []
+    ids, prow = _rows_of(parents)
+    end = int(np.flatnonzero(ids == top)[0])
+    return ids[path_rows(prow, end)].tolist()
 
 
 def is_one_tree(parents: dict[int, int]) -> bool:
     """Exactly one root and every robot reaches it: no cycle, no orphan."""
-    roots = [r for r, p in parents.items() if p == NONE]
-    if len(roots) != 1:
-        return False
-    depth: dict[int, int] = {roots[0]: 0}
-    for start in parents:
-        trail = []
-        node = start
-        while node not in depth:
-            if node not in parents or node in trail:
-                return False
-            trail.append(node)
-            node = parents[node]
-        for k in trail:
-            depth[k] = 0
-    return True
+    roots, reach, _ = tree_shape(_rows_of(parents)[1])
+    return roots == 1 and reach
 
 
 def has_cycle(parents: dict[int, int]) -> bool:
     """Whether following parent pointers ever comes back to where it started."""
-    done: set[int] = set()
-    for start in parents:
-        trail: set[int] = set()
-        node = start
-        while node in parents and node not in done:
-            if node in trail:
-                return True
-            trail.add(node)
-            node = parents[node]
-        done |= trail
-    return False
+    return tree_shape(_rows_of(parents)[1])[2]
 
 
 def is_sorted(path: list[int], keys: dict[int, tuple[float, int]]) -> bool:
@@ -75,12 +114,25 @@ def goal_errors(path: list[int], pos: dict[int, np.ndarray]) -> np.ndarray:
     return np.hypot(*(p[1:-1] - mid).T)
 
 
+@njit(cache=True)
 def connected(n: int, pairs: np.ndarray) -> bool:
+    """Whether the pairs join all ``n`` robots into one group (union-find)."""
     if n <= 1:
         return True
-    g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
-    k, _ = connected_components(g, directed=False)
-    return k == 1
+    up = np.arange(n)
+    groups = n
+    for k in range(len(pairs)):
+        a, b = pairs[k, 0], pairs[k, 1]
+        while up[a] != a:
+            up[a] = up[up[a]]
+            a = up[a]
+        while up[b] != b:
+            up[b] = up[up[b]]
+            b = up[b]
+        if a != b:
+            up[a] = b
+            groups -= 1
+    return groups == 1
 
 
 def lower_bound_rounds(positions: np.ndarray, keys: list[tuple[float, int]], speed: float) -> int:
@@ -116,10 +168,14 @@ def slot_errors(path: list[int], pos: dict[int, np.ndarray]) -> np.ndarray:
 def line_measures(by_key: list[int], pos: dict[int, np.ndarray]) -> dict[str, float | int]:
     """Distances from the segment between the true min and max, order along it, spacing
     of key-adjacent robots (SPEC §4.5); ``by_key``: live robot ids, smallest key first."""
-    if len(by_key) < 2:
+    return line_measures_of(np.array([pos[i] for i in by_key]).reshape(-1, 2))
+
+
+def line_measures_of(p: np.ndarray) -> dict[str, float | int]:
+    """``line_measures`` of the positions in key order."""
+    if len(p) < 2:
         return {"error_max": 0.0, "error_mean": 0.0, "inversions": 0,
                 "spacing_min": 0.0, "spacing_max": 0.0}  # fmt: skip
-    p = np.array([pos[i] for i in by_key])
     a, b = p[0], p[-1]
     ab = b - a
     length = float(np.hypot(*ab))

@@ -72,41 +72,80 @@ def sense_arrays(
     noise: float,
     rng: np.random.Generator,
     heard: np.ndarray | None = None,
+    dist: np.ndarray | None = None,
 ) -> Sensed:
     """Readings for every robot from pairs found within max(comm_range, sense_range).
 
     A comm neighbour's relative position is read off its message, so only the senders a
     robot heard this round are known: ``heard`` marks them (``heard_mask``; None: every
-    robot in comm range is heard, as on a lossless bus).
+    robot in comm range is heard, as on a lossless bus). ``dist``: the pairs' distances,
+    if known already.
     """
     n = len(ids)
     if len(pairs) == 0:
         zero = np.zeros(n + 1, dtype=np.intp)
         return Sensed(zero, np.empty(0, np.int64), np.empty((0, 2)), zero, np.empty((0, 2)))
-    me = np.concatenate([pairs[:, 0], pairs[:, 1]])
-    other = np.concatenate([pairs[:, 1], pairs[:, 0]])
-    rel = positions[other] - positions[me]
-    dist = np.hypot(rel[:, 0], rel[:, 1])
-    c, s = np.cos(-headings[me]), np.sin(-headings[me])
-    local = np.column_stack([c * rel[:, 0] - s * rel[:, 1], s * rel[:, 0] + c * rel[:, 1]])
-    if noise > 0:
-        local = local + rng.normal(0.0, noise, size=local.shape)
-    order, _ = grouped(me, n)
-    me, other, local, dist = me[order], other[order], local[order], dist[order]
-    id_of = np.asarray(ids, dtype=np.int64)
-    known = dist <= comm_range
-    if heard is not None:
-        known &= heard[order]
-    k = np.flatnonzero(known)
-    sensed = np.flatnonzero(dist <= sense_range)
-    bounds = np.arange(n + 1)
+    if dist is None:
+        rel = positions[pairs[:, 1]] - positions[pairs[:, 0]]
+        dist = np.hypot(rel[:, 0], rel[:, 1])
+    # each pair both ways, as (me, other): pairs[:, 0] sensing pairs[:, 1] first
+    jitter = rng.normal(0.0, noise, size=(2 * len(pairs), 2)) if noise > 0 else np.empty((0, 2))
+    if heard is None:
+        heard = np.ones(2 * len(pairs), dtype=bool)
     return Sensed(
-        np.searchsorted(me[k], bounds),
-        id_of[other[k]],
-        local[k],
-        np.searchsorted(me[sensed], bounds),
-        local[sensed],
-    )
+        *_sense(
+            pairs, positions, np.cos(-headings), np.sin(-headings), dist, jitter, heard,
+            np.asarray(ids, dtype=np.int64), comm_range, sense_range,
+        )
+    )  # fmt: skip
+
+
+@njit(cache=True)
+def _sense(pairs, pos, cos, sin, dist, jitter, heard, ids, comm_range, sense_range):
+    """The readings of every directed pair, grouped by the sensing robot in pair order:
+    comm neighbours heard (id, own-frame position) and discs within sense range."""
+    n, p = len(pos), len(pairs)
+    nb_ptr = np.zeros(n + 1, np.intp)
+    disc_ptr = np.zeros(n + 1, np.intp)
+    for e in range(2 * p):
+        me = pairs[e, 0] if e < p else pairs[e - p, 1]
+        d = dist[e % p]
+        if d <= comm_range and heard[e]:
+            nb_ptr[me + 1] += 1
+        if d <= sense_range:
+            disc_ptr[me + 1] += 1
+    for i in range(n):
+        nb_ptr[i + 1] += nb_ptr[i]
+        disc_ptr[i + 1] += disc_ptr[i]
+    nb_ids = np.empty(nb_ptr[n], np.int64)
+    nb_xy = np.empty((nb_ptr[n], 2))
+    discs = np.empty((disc_ptr[n], 2))
+    nb_at = nb_ptr[:-1].copy()
+    disc_at = disc_ptr[:-1].copy()
+    noisy = len(jitter) > 0
+    for e in range(2 * p):
+        if e < p:
+            me, other = pairs[e, 0], pairs[e, 1]
+        else:
+            me, other = pairs[e - p, 1], pairs[e - p, 0]
+        d = dist[e % p]
+        hear = d <= comm_range and heard[e]
+        if not (hear or d <= sense_range):
+            continue
+        rx, ry = pos[other, 0] - pos[me, 0], pos[other, 1] - pos[me, 1]
+        c, s = cos[me], sin[me]
+        x, y = c * rx - s * ry, s * rx + c * ry
+        if noisy:
+            x, y = x + jitter[e, 0], y + jitter[e, 1]
+        if hear:
+            k = nb_at[me]
+            nb_ids[k], nb_xy[k, 0], nb_xy[k, 1] = ids[other], x, y
+            nb_at[me] += 1
+        if d <= sense_range:
+            k = disc_at[me]
+            discs[k, 0], discs[k, 1] = x, y
+            disc_at[me] += 1
+    return nb_ptr, nb_ids, nb_xy, disc_ptr, discs
 
 
 def readings_of(r: Sensed, walls: list[list[Segment]] | None = None) -> list[Readings]:

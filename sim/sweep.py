@@ -268,6 +268,10 @@ def run_jobs(jobs: list[Job], out: str | Path, pool: Executor, progress: bool = 
     todo = [j for j in jobs if j.key not in have]
     counts = {"total": len(jobs), "skipped": len(jobs) - len(todo), "ok": 0, "failed": 0}
     bar = None
+    if todo:
+        from sim.engine import warm_up
+
+        warm_up()  # compiled here, the pool's processes neither compile nor cache side by side
     if progress:
         from tqdm import tqdm
 

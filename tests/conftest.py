@@ -8,6 +8,14 @@ os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 sys.path.insert(0, str(Path(__file__).parent))
 
 
+def pytest_configure(config):
+    """Compile and cache the array engine's kernels once, before the workers start."""
+    if "PYTEST_XDIST_WORKER" not in os.environ:
+        from sim.engine import warm_up
+
+        warm_up()
+
+
 @pytest.fixture(params=["objects", "arrays"])
 def either_engine(request, monkeypatch):
     """Hand-driven tests run on the object controller and on the array engine's robot."""

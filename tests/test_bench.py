@@ -14,15 +14,28 @@ FIELDS = {
 def test_bench_rows_have_the_spec_fields(tmp_path):
     out = tmp_path / "b.json"
     args = ["bench", "--sizes", "20", "--rounds", "2", "--avoidance", "none,orca"]
-    assert main([*args, "--physics-only", "50", "--json", str(out)]) == 0
+    assert main([*args, "--physics-only", "50", "--json", str(out), "--rule", "slots"]) == 0
     rows = json.loads(out.read_text())
     assert [(r["n"], r["avoidance"]) for r in rows] == [
         (20, "none"),
         (20, "orca"),
         (50, "physics-only"),
     ]
+    assert [r["engine"] for r in rows[:2]] == ["objects", "objects"]
     for r in rows:
         assert set(r) >= FIELDS and r["rounds"] == 2 and r["us_per_robot_round"] > 0
+
+
+def test_bench_runs_the_paper_rule_on_the_array_engine(tmp_path):
+    out = tmp_path / "b.json"
+    args = ["bench", "--sizes", "20", "--rounds", "2", "--avoidance", "fgm", "--rule", "paper"]
+    assert main([*args, "--json", str(out)]) == 0
+    (row,) = json.loads(out.read_text())
+    assert row["rule"] == "paper" and row["engine"] == "arrays" and row["peak_rss_mb"] > 0
+
+
+def test_bench_refuses_an_unknown_rule_with_exit_2():
+    assert main(["bench", "--sizes", "20", "--rule", "midpoint"]) == 2
 
 
 def test_bench_refuses_an_unknown_method_with_exit_2():

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from controllers.arrays.records import MESSAGE, SEEN, STATE, new_state, params_record
-from controllers.arrays.robot import robot_round, sort_round
+from controllers.arrays.robot import locate, robot_round, sort_round
 from controllers.messages import NONE, Message
 from controllers.params import RobotParams
 from controllers.readings import Readings
@@ -145,8 +145,10 @@ class OneRobot:
     def command(self, inbox: list[Message], readings: Readings) -> Command:
         """The whole robot: sort, avoidance, link guard (``Robot.step``)."""
         box, nb_sn, nb_xy, discs, walls = self._inputs(inbox, readings)
+        heard_at, seen_at = np.empty(len(box), np.int64), np.empty(len(nb_sn), np.int64)
+        locate(self.row[0], self.heard, self.seen, box, nb_sn, heard_at, seen_at)
         sx, sy, waited = robot_round(
             self.row[0], self.heard, self.heard_t, self.seen, self.P[0], box, nb_sn, nb_xy,
-            discs, walls, self.draws, self.out[0],
+            discs, walls, self.draws, self.out[0], heard_at, seen_at,
         )  # fmt: skip
         return Command(to_message(self.out[0]), (sx, sy), bool(waited))

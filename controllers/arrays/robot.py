@@ -10,7 +10,7 @@ another's row.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from controllers.arrays.avoid import follow_the_gap, limit_step, obstacles, pull_back
 from controllers.arrays.pymath import hypot
@@ -33,11 +33,12 @@ ESCAPE_ROUNDS = 5
 
 # ----------------------------------------------------------------- memory
 @njit(cache=True)
-def _recall(me, S, P, nb_sn, nb_xy) -> None:
-    """``_recall``: this round's neighbours, and those heard lately where last heard."""
+def _recall(me, S, P, nb_sn, nb_xy, at) -> None:
+    """``_recall``: this round's neighbours, and those heard lately where last heard;
+    ``at``: where each already is in my table (``locate``)."""
     now = me.round
     for k in range(len(nb_sn)):
-        j = seen_at(me, S, nb_sn[k])
+        j = at[k]
         if j < 0:
             j = me.nseen
             me.nseen += 1
@@ -54,9 +55,9 @@ def _recall(me, S, P, nb_sn, nb_xy) -> None:
 
 
 @njit(cache=True)
-def _hear(me, H, ht, P, inbox) -> None:
+def _hear(me, H, ht, P, inbox, at) -> None:
     for k in range(len(inbox)):
-        i = find(H, me.nheard, inbox[k].sn)
+        i = at[k]
         if i < 0:
             i = me.nheard
             me.nheard += 1
@@ -206,11 +207,11 @@ def _motion(me, H, ht, S, P, mep: int):
 
 # ------------------------------------------------------------------ round
 @njit(cache=True)
-def _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws):
+def _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws, heard_at, seen_at_):
     """``SortingController.step``: (goal x, goal y, keep)."""
     me.round += 1
-    _recall(me, S, P, nb_sn, nb_xy)
-    _hear(me, H, ht, P, inbox)
+    _recall(me, S, P, nb_sn, nb_xy, seen_at_)
+    _hear(me, H, ht, P, inbox, heard_at)
     newest = me.epoch
     for i in range(me.nheard):
         if H[i].epoch > newest:
@@ -241,7 +242,10 @@ def _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws):
 @njit(cache=True)
 def sort_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws):
     """The sort alone, for a robot driven by hand (``controllers/arrays/one.py``)."""
-    return _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws)
+    heard_at = np.empty(len(inbox), np.int64)
+    seen_at_ = np.empty(len(nb_sn), np.int64)
+    locate(me, H, S, inbox, nb_sn, heard_at, seen_at_)
+    return _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws, heard_at, seen_at_)
 
 
 @njit(cache=True)
@@ -254,9 +258,11 @@ def _avoid(gx: float, gy: float, obs, P, escape: bool):
 
 
 @njit(cache=True)
-def robot_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, discs, walls, draws, out):
-    """Sort, avoid, keep the tree edges (``Robot.step``); (step x, step y, waited)."""
-    gx, gy, keep = _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws)
+def robot_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, discs, walls, draws, out, heard_at, seen_at_):
+    """Sort, avoid, keep the tree edges (``Robot.step``); (step x, step y, waited).
+    ``heard_at`` / ``seen_at_``: where each sender and neighbour already is in my tables
+    (``locate``)."""
+    gx, gy, keep = _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws, heard_at, seen_at_)
     obs = obstacles(discs, walls, P.radius, P.sense_range, P.margin)
     escape = False
     if me.escaping > 0 and P.fgm:
@@ -302,24 +308,35 @@ def _message(me, out) -> None:
 
 
 @njit(cache=True)
-def slots_needed(state, heard, seen, start, inbox, iptr, nb_sn, nptr) -> np.ndarray:
-    """The memory slots each robot fills this round: the senders it keeps plus the new
-    ones in its inbox, or the same for the neighbours it knows the place of."""
+def locate(me, H, S, inbox, nb_sn, heard_at, seen_at_) -> int:
+    """Where each sender in my inbox, and each neighbour I sense, already is in my tables
+    (-1: new), and how many slots the round fills."""
+    new = 0
+    for k in range(len(inbox)):
+        heard_at[k] = find(H, me.nheard, inbox[k].sn)
+        new += heard_at[k] < 0
+    most = me.nheard + new
+    new = 0
+    for k in range(len(nb_sn)):
+        seen_at_[k] = seen_at(me, S, nb_sn[k])
+        new += seen_at_[k] < 0
+    return max(most, me.nseen + new)
+
+
+def _locate_all(state, heard, seen, start, inbox, iptr, nb_sn, nptr, heard_at, seen_at_):
+    """``locate`` for every robot, on its own rows; the slots each needs."""
     need = np.empty(len(state), np.int64)
-    for i in range(len(state)):
+    for i in prange(len(state)):
         me = state[i]
-        H = heard[start[i] : start[i] + me.nheard]
-        S = seen[start[i] : start[i] + me.nseen]
-        new = 0
-        for k in range(iptr[i], iptr[i + 1]):
-            if find(H, me.nheard, inbox[k].sn) < 0:
-                new += 1
-        most = me.nheard + new
-        new = 0
-        for k in range(nptr[i], nptr[i + 1]):
-            if seen_at(me, S, nb_sn[k]) < 0:
-                new += 1
-        need[i] = max(most, me.nseen + new)
+        need[i] = locate(
+            me,
+            heard[start[i] : start[i] + me.nheard],
+            seen[start[i] : start[i] + me.nseen],
+            inbox[iptr[i] : iptr[i + 1]],
+            nb_sn[nptr[i] : nptr[i + 1]],
+            heard_at[iptr[i] : iptr[i + 1]],
+            seen_at_[nptr[i] : nptr[i + 1]],
+        )
     return need
 
 
@@ -345,20 +362,21 @@ def copy_blocks(heard, heard_t, seen, old, h2, t2, s2, new, size) -> None:
             s2[new[i] + k] = seen[old[i] + k]
 
 
-@njit(cache=True)
-def swarm_round(
-    state, heard, heard_t, seen, start, cap, P, inbox, iptr, nb_sn, nb_xy, nptr, discs, dptr,
-    walls, wptr, draws, out, steps, waited,
+def _swarm_round(
+    state, heard, heard_t, seen, start, cap, params, inbox, iptr, nb_sn, nb_xy, nptr, discs, dptr,
+    walls, wptr, draws, out, steps, waited, heard_at, seen_at_,
 ) -> None:  # fmt: skip
-    """Every robot's round, each on its own rows and its own slice of the round's data."""
-    for i in range(len(state)):
+    """Every robot's round, each on its own rows and its own slice of the round's data
+    (no robot reads another's row, so the order of robots does not matter). ``params``
+    is the one-row parameter array."""
+    for i in prange(len(state)):
         a, b = start[i], start[i] + cap[i]
         sx, sy, w = robot_round(
             state[i],
             heard[a:b],
             heard_t[a:b],
             seen[a:b],
-            P,
+            params[0],
             inbox[iptr[i] : iptr[i + 1]],
             nb_sn[nptr[i] : nptr[i + 1]],
             nb_xy[nptr[i] : nptr[i + 1]],
@@ -366,6 +384,16 @@ def swarm_round(
             walls[wptr[i] : wptr[i + 1]],
             draws[i],
             out[i],
+            heard_at[iptr[i] : iptr[i + 1]],
+            seen_at_[nptr[i] : nptr[i + 1]],
         )
         steps[i, 0], steps[i, 1] = sx, sy
         waited[i] = w
+
+
+# Each loop twice: on one core, and on every core. Robots do not share rows, so both give
+# the same result; the engine takes the second only where that is safe (``sim/engine.py``).
+locate_all = njit(cache=True)(_locate_all)
+locate_all_parallel = njit(cache=True, parallel=True)(_locate_all)
+swarm_round = njit(cache=True)(_swarm_round)
+swarm_round_parallel = njit(cache=True, parallel=True)(_swarm_round)
