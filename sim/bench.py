@@ -6,6 +6,7 @@ n = 60, and against bare pymunk in the same process) are what to compare across 
 
 from __future__ import annotations
 
+import gc
 import math
 import time
 
@@ -30,11 +31,6 @@ def bench_scenario(
     if rule is not None:
         doc["sorting"] = {"rule": rule}
     return sc.from_dict(doc, source=f"bench-{n}")
-
-
-def bare_pymunk(sim: Simulation, rounds: int, rng: np.random.Generator) -> float:
-    """Seconds for pymunk alone to step the same discs for ``rounds`` rounds."""
-    return _step_bare(sim.scenario, sim.positions_by_id(), rounds, rng)
 
 
 def _step_bare(s: sc.Scenario, positions: dict, rounds: int, rng: np.random.Generator) -> float:
@@ -82,9 +78,9 @@ def measure(n: int, avoidance: str, rounds: int, rule: str | None = None) -> dic
         wall = time.perf_counter() - t0
     rr = n * rounds
     per = wall / rr * 1e6
-    bare = bare_pymunk(sim, rounds, np.random.default_rng(0)) / rr * 1e6
+    peak = peak_rss_mb()  # the run's: taken before the reference world is built
     tm = sim.timing
-    return {
+    row = {
         "n": n,
         "avoidance": avoidance,
         "rule": sim.scenario.sorting.rule,
@@ -92,13 +88,18 @@ def measure(n: int, avoidance: str, rounds: int, rule: str | None = None) -> dic
         "rounds": rounds,
         "robot_rounds_per_s": round(rr / wall, 1),
         "us_per_robot_round": round(per, 3),
-        "bare_pymunk_us_per_robot_round": round(bare, 3),
-        "ratio_to_bare": round(per / bare, 2),
-        "peak_rss_mb": round(peak_rss_mb(), 1),
+        "peak_rss_mb": round(peak, 1),
         "physics_share": round(tm["physics"] / wall, 3),
         "controllers_share": round(tm["controllers"] / wall, 3),
         "neighbours": round(nbrs, 1),
     }
+    scenario, positions = sim.scenario, sim.positions_by_id()
+    del sim  # the reference steps the same discs, but not beside the run's own world
+    gc.collect()
+    bare = _step_bare(scenario, positions, rounds, np.random.default_rng(0)) / rr * 1e6
+    row["bare_pymunk_us_per_robot_round"] = round(bare, 3)
+    row["ratio_to_bare"] = round(per / bare, 2)
+    return row
 
 
 def physics_only(n: int, rounds: int) -> dict:
