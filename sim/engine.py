@@ -16,7 +16,7 @@ import numpy as np
 
 from controllers.arrays import robot as kernels
 from controllers.arrays.records import MESSAGE, SEEN, STATE, new_state
-from controllers.arrays.robot import copy_blocks, move_blocks
+from controllers.arrays.robot import move_blocks
 from controllers.params import RobotParams
 from sim.bus import RecordDelivery
 from sim.sensing import Sensed
@@ -114,10 +114,9 @@ class ArrayEngine:
         if need > len(self.heard):
             size = max(need, len(self.heard) * 5 // 4)
             for name in ("heard", "heard_t", "seen"):
-                old = getattr(self, name)
-                new = np.zeros(size, old.dtype)
-                new[: self.end] = old[: self.end]
-                setattr(self, name, new)
+                # in place: the allocator can extend the block without a second copy
+                # of the pool beside it (nothing else holds a view of it between rounds)
+                getattr(self, name).resize(size, refcheck=False)
         starts = self.end + np.concatenate([[0], np.cumsum(caps)[:-1]])
         move_blocks(self.heard, self.heard_t, self.seen, self.start[rows], starts, self.cap[rows])
         self.moves += int((self.start[rows] >= 0).sum())
@@ -126,15 +125,14 @@ class ArrayEngine:
         self.end = need
 
     def _pack(self) -> None:
-        starts = np.concatenate([[0], np.cumsum(self.cap)[:-1]]).astype(np.int64)
-        heard = np.zeros(len(self.heard), MESSAGE)
-        heard_t = np.zeros(len(self.heard), np.int32)
-        seen = np.zeros(len(self.heard), SEEN)
-        copy_blocks(
-            self.heard, self.heard_t, self.seen, self.start, heard, heard_t, seen, starts, self.cap
-        )
-        self.heard, self.heard_t, self.seen = heard, heard_t, seen
-        self.start = starts
+        """Blocks moved down to close the gaps, in the order they lie: each lands at or
+        below where it was, after the ones below it have moved, so nothing is overwritten
+        before it is copied and no second pool is needed."""
+        order = np.argsort(self.start, kind="stable")
+        caps = self.cap[order]
+        starts = np.concatenate([[0], np.cumsum(caps)[:-1]]).astype(np.int64)
+        move_blocks(self.heard, self.heard_t, self.seen, self.start[order], starts, caps)
+        self.start[order] = starts
         self.end = int(self.cap.sum())
         self.packs += 1
 

@@ -342,7 +342,8 @@ def _locate_all(state, heard, seen, start, inbox, iptr, nb_sn, nptr, heard_at, s
 
 @njit(cache=True)
 def move_blocks(heard, heard_t, seen, old, new, size) -> None:
-    """Copy memory blocks within the pool to their new places (-1: a new, empty block)."""
+    """Copy memory blocks within the pool to their new places (-1: a new, empty block),
+    front to back, block by block in the order given."""
     for i in range(len(old)):
         if old[i] < 0:
             continue
@@ -350,16 +351,6 @@ def move_blocks(heard, heard_t, seen, old, new, size) -> None:
             heard[new[i] + k] = heard[old[i] + k]
             heard_t[new[i] + k] = heard_t[old[i] + k]
             seen[new[i] + k] = seen[old[i] + k]
-
-
-@njit(cache=True)
-def copy_blocks(heard, heard_t, seen, old, h2, t2, s2, new, size) -> None:
-    """Copy every block into a fresh pool, packed."""
-    for i in range(len(old)):
-        for k in range(size[i]):
-            h2[new[i] + k] = heard[old[i] + k]
-            t2[new[i] + k] = heard_t[old[i] + k]
-            s2[new[i] + k] = seen[old[i] + k]
 
 
 def _swarm_round(
