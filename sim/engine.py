@@ -15,7 +15,7 @@ import numba
 import numpy as np
 
 from controllers.arrays import robot as kernels
-from controllers.arrays.records import MESSAGE, SEEN, STATE, new_state
+from controllers.arrays.records import MESSAGE, SEEN, STATE, new_state, read_field
 from controllers.arrays.robot import move_blocks
 from controllers.params import RobotParams
 from sim.bus import RecordDelivery
@@ -225,16 +225,7 @@ class RowView:
         return self._engine.state[self._engine.ids.index(self.sn)]
 
     def __getattr__(self, name: str):
-        r = self._row()
-        if name in ("root", "sub_max", "gmax"):
-            f = {"root": "root", "sub_max": "sub", "gmax": "gmax"}[name]
-            return (float(r[f + "_v"]), int(r[f + "_s"]))
-        if name == "key":
-            return (float(r["key_v"]), self.sn)
-        if name in STATE.names:
-            v = r[name]
-            return v.item()
-        raise AttributeError(name)
+        return read_field(self._row(), name)
 
 
 def warm_up() -> None:

@@ -165,14 +165,10 @@ def slot_errors(path: list[int], pos: dict[int, np.ndarray]) -> np.ndarray:
     return np.hypot(*(p[1:-1] - slots).T)
 
 
-def line_measures(by_key: list[int], pos: dict[int, np.ndarray]) -> dict[str, float | int]:
-    """Distances from the segment between the true min and max, order along it, spacing
-    of key-adjacent robots (SPEC §4.5); ``by_key``: live robot ids, smallest key first."""
-    return line_measures_of(np.array([pos[i] for i in by_key]).reshape(-1, 2))
-
-
 def line_measures_of(p: np.ndarray) -> dict[str, float | int]:
-    """``line_measures`` of the positions in key order."""
+    """Distances from the segment between the true min and max, order along it, spacing
+    of key-adjacent robots (SPEC §4.5); ``p``: the live robots' positions, smallest key
+    first."""
     if len(p) < 2:
         return {"error_max": 0.0, "error_mean": 0.0, "inversions": 0,
                 "spacing_min": 0.0, "spacing_max": 0.0}  # fmt: skip

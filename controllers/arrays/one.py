@@ -10,15 +10,21 @@ from __future__ import annotations
 
 import numpy as np
 
-from controllers.arrays.records import MESSAGE, SEEN, STATE, new_state, params_record
-from controllers.arrays.robot import locate, robot_round, sort_round
-from controllers.messages import NONE, Message
+from controllers.arrays.records import (
+    KEYS,
+    MESSAGE,
+    SEEN,
+    STATE,
+    new_state,
+    params_record,
+    read_field,
+)
+from controllers.arrays.robot import broadcast, locate, robot_round, sort_round
+from controllers.messages import Message
 from controllers.params import RobotParams
 from controllers.readings import Readings
 from controllers.robot import Command
 from controllers.sorting.controller import Decision
-
-_KEYS = {"root": "root", "sub_max": "sub", "gmax": "gmax"}
 
 
 def to_record(m: Message) -> np.void:
@@ -74,22 +80,12 @@ class OneRobot:
 
     # --------------------------------------------------------------- state
     def __getattr__(self, name: str):
-        r = self.__dict__["row"][0]
-        if name in _KEYS:
-            f = _KEYS[name]
-            return (float(r[f + "_v"]), int(r[f + "_s"]))
-        if name == "key":
-            return (float(r["key_v"]), self.sn)
-        if name == "request":
-            return (int(r["req_target"]), int(r["req_op"])) if r["req"] else None
-        if name in STATE.names:
-            return r[name].item()
-        raise AttributeError(name)
+        return read_field(self.__dict__["row"][0], name)
 
     def __setattr__(self, name: str, value) -> None:
         r = self.row[0]
-        if name in _KEYS:
-            f = _KEYS[name]
+        if name in KEYS:
+            f = KEYS[name]
             r[f + "_v"], r[f + "_s"] = value
         elif name in STATE.names:
             r[name] = value
@@ -98,17 +94,8 @@ class OneRobot:
 
     def _record_now(self) -> np.void:
         out = np.zeros(1, MESSAGE)
-        r, st = out[0], self.row[0]
-        for name in MESSAGE.names:
-            if name in STATE.names:
-                r[name] = st[name]
-        r["requesting"] = st["req"]
-        r["request_to"] = st["req_target"] if st["req"] else NONE
-        r["request_op"] = st["req_op"] if st["req"] else 0
-        r["request_id"] = st["req_rid"] if st["req"] else 0
-        r["accept_to"] = st["acc_child"] if st["acc"] else NONE
-        r["accept_id"] = st["acc_rid"] if st["acc"] else 0
-        return r
+        broadcast(self.row[0], out[0])
+        return out[0]
 
     def _message(self) -> Message:
         """The message I would send now (as ``SortingController._message``)."""

@@ -181,3 +181,21 @@ def new_state(sn: int, value: float, params: RobotParams) -> np.ndarray:
     r["go_round"], r["accepted_at"] = -1, -100
     r["sight"] = params.sorting.line_of_sight
     return row
+
+
+KEYS = {"root": "root", "sub_max": "sub", "gmax": "gmax"}  # key-valued fields: *_v, *_s
+
+
+def read_field(row: np.void, name: str):
+    """A state field as the object controller has it: keys as (value, serial number),
+    requests as (target, op) or None, the rest as Python values."""
+    if name in KEYS:
+        f = KEYS[name]
+        return (float(row[f + "_v"]), int(row[f + "_s"]))
+    if name == "key":
+        return (float(row["key_v"]), int(row["sn"]))
+    if name == "request":
+        return (int(row["req_target"]), int(row["req_op"])) if row["req"] else None
+    if name in STATE.names:
+        return row[name].item()
+    raise AttributeError(name)

@@ -287,12 +287,13 @@ def robot_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, discs, walls, draws, out, 
     if not (sx == 0.0 and sy == 0.0):
         for j in range(me.nseen):
             S[j].x, S[j].y = S[j].x - sx, S[j].y - sy
-    _message(me, out)
+    broadcast(me, out)
     return sx, sy, waited
 
 
 @njit(cache=True)
-def _message(me, out) -> None:
+def broadcast(me, out) -> None:
+    """Write the message my state says into ``out`` (``SortingController._message``)."""
     out.sn, out.key_v = me.sn, me.key_v
     out.root_v, out.root_s, out.dist, out.parent = me.root_v, me.root_s, me.dist, me.parent
     out.complete, out.go = me.complete, me.go
