@@ -67,3 +67,10 @@ class Message:
     # leaf I hang from another robot and go round on my own (slots rule, sorting/detour.py)
     leaving: bool = False
     need: float = 0.0  # how far my own goal is: the farther of two tuggers is followed
+    # a formation other than the line (controllers/shapes.py): robots in my primary
+    # subtree; robots in the tree and the shape's heading in the root's frame, as the root
+    # says them and copied down the tree (0 / None: not known yet)
+    size: int = 0
+    count: int = 0
+    heading: float | None = None
+    closing: int = 0  # rounds since the path came to hold every robot, from the max

@@ -53,6 +53,10 @@ class SortingParams:
     lane_rounds: int = 60  # longest stay in the lane
     seek: float = 6.0  # a branch robot out of sight of its place looks this far past its parent
     deadband: float = 0.02  # nearer its slot estimate than this, a robot holds still
+    # the formation (SPEC §10, controllers/shapes.py): "line" between the min and the max,
+    # or a ring, square or spiral anchored at the min, slots ``spacing`` apart (slots rule)
+    shape: str = "line"
+    spacing: float = 1.2
 
 
 @dataclass(frozen=True, slots=True)

@@ -20,12 +20,14 @@ from controllers.robot import Robot
 from sim import metrics, obstacles
 from sim.bus import Bus, RecordBus
 from sim.engine import ArrayEngine, EngineError, RowView, supports
+from sim.formation import ShapeTruth, heading_of
 from sim.placement import (
     components,
     line_blocked,
     line_length_needed,
     make_layout,
     minmax_distance,
+    shape_fits,
 )
 from sim.result import Result, RobotState
 from sim.scenario import Scenario
@@ -77,7 +79,11 @@ class Simulation:
         self.params = RobotParams(
             Hardware(r.radius, r.speed, r.comm_range, r.sense_range),
             SortingParams(
-                line_of_sight=s.line_of_sight, goal_pairs=s.sorting.goal_pairs, rule=s.sorting.rule
+                line_of_sight=s.line_of_sight,
+                goal_pairs=s.sorting.goal_pairs,
+                rule=s.sorting.rule,
+                shape=s.formation.shape,
+                spacing=s.spacing,
             ),
             AvoidanceParams(clearance=s.avoidance.margin),
         )
@@ -102,11 +108,11 @@ class Simulation:
             av.method, av.alpha, av.beta, av.fov_deg, av.margin, orca
         )
         self._segments = obstacles.segments(s)
-        arrays = supports(s.sorting.rule, av.method)
+        arrays = supports(s.sorting.rule, av.method) and not s.shaped
         if engine == "arrays" and not arrays:
             raise EngineError(
-                f"the array engine runs the paper rule with avoidance none or fgm, "
-                f"not rule {s.sorting.rule!r} with {av.method!r}"
+                f"the array engine runs the paper rule with avoidance none or fgm on the line, "
+                f"not rule {s.sorting.rule!r} with {av.method!r} on a {s.formation.shape}"
             )
         self.engine: ArrayEngine | None = None
         if arrays and engine != "objects":
@@ -126,20 +132,12 @@ class Simulation:
             strict=True,
         ):
             self._add(rid, value, pos, heading)
-        need = line_length_needed(s.n, r.radius, s.avoidance.margin)
-        self.feasible = minmax_distance(layout.values, layout.ids, layout.positions) >= need - 1e-9
-        keys = [(v, i) for v, i in zip(layout.values.tolist(), layout.ids.tolist(), strict=True)]
-        self.lower_bound = metrics.lower_bound_rounds(layout.positions, keys, r.speed)
+        self.shape = ShapeTruth(s.formation.shape, s.spacing) if s.shaped else None
         self.warnings: list[str] = []
-        if not self.feasible:
-            self.warnings.append(
-                f"min-max distance is below {need:.1f}: the robots cannot fit on one line"
-            )
-        if line_blocked(layout.values, layout.ids, layout.positions, s):
-            self.feasible = False
-            self.warnings.append(
-                "the min-max segment crosses an obstacle: part of the line cannot be reached"
-            )
+        if self.shape is not None:
+            self._shape_feasibility(layout)
+        else:
+            self._line_feasibility(layout)
         self.round = 0
         self.sorted_round: int | None = None
         self.election_round: int | None = None
@@ -159,6 +157,38 @@ class Simulation:
         self.line: dict[str, float | int | bool | None] = {}
         self.line_round: int | None = None
         self.timing = dict.fromkeys(("sensing", "controllers", "bus", "physics", "metrics"), 0.0)
+
+    def _line_feasibility(self, layout) -> None:
+        """SPEC §4.3: whether the line between the min and the max has room for every
+        disc and is clear of obstacles; the centralized lower bound (§7)."""
+        s, r = self.scenario, self.scenario.robots
+        need = line_length_needed(s.n, r.radius, s.avoidance.margin)
+        self.feasible = minmax_distance(layout.values, layout.ids, layout.positions) >= need - 1e-9
+        keys = [(v, i) for v, i in zip(layout.values.tolist(), layout.ids.tolist(), strict=True)]
+        self.lower_bound = metrics.lower_bound_rounds(layout.positions, keys, r.speed)
+        if not self.feasible:
+            self.warnings.append(
+                f"min-max distance is below {need:.1f}: the robots cannot fit on one line"
+            )
+        if line_blocked(layout.values, layout.ids, layout.positions, s):
+            self.feasible = False
+            self.warnings.append(
+                "the min-max segment crosses an obstacle: part of the line cannot be reached"
+            )
+
+    def _shape_feasibility(self, layout) -> None:
+        """SPEC §10: whether the shape, anchored at the min and reaching toward the max,
+        lies inside the world and clear of obstacles; its lower bound (§7)."""
+        s = self.scenario
+        order = np.lexsort((layout.ids, layout.values))
+        p = layout.positions[order]
+        self.lower_bound = self.shape.lower_bound(p, heading_of(p), s.robots.speed)
+        self.feasible = shape_fits(layout.values, layout.ids, layout.positions, s)
+        if not self.feasible:
+            self.warnings.append(
+                f"the {s.formation.shape} anchored at the min and reaching toward the max "
+                "leaves the world or crosses an obstacle: part of it cannot be reached"
+            )
 
     def _add(self, rid: int, value: float, pos, heading: float) -> None:
         rng = np.random.default_rng([self.scenario.seed, rid, 1])
@@ -243,7 +273,7 @@ class Simulation:
         """After robots come or go, the line between the new min and max may no longer
         have room for every disc (SPEC §4.3): say so instead of silently jamming."""
         keys = self.keys()
-        if len(keys) < 2:
+        if len(keys) < 2 or self.shape is not None:
             return
         by_key = sorted(keys, key=keys.__getitem__)
         pos = self.positions_by_id()
@@ -459,6 +489,8 @@ class Simulation:
     def _goal_errors(self, pos: dict[int, np.ndarray]) -> np.ndarray:
         """Distance of each path robot from its goal point under the run's rule, from the
         truth: the midpoint of its path neighbours (paper) or its slot (slots)."""
+        if self.shape is not None:
+            return self.shape.slot_errors(np.array([pos[i] for i in self._path]).reshape(-1, 2))
         if self.scenario.sorting.rule == "slots":
             return metrics.slot_errors(self._path, pos)
         return metrics.goal_errors(self._path, pos)
@@ -466,7 +498,10 @@ class Simulation:
     def _measure_line(self, by_key: np.ndarray, is_sorted: bool, moved) -> None:
         """SPEC §4.5: the live robots against the segment between the true min and max;
         ``by_key``: their true positions, smallest key first."""
-        m = metrics.line_measures_of(by_key)
+        if self.shape is not None:
+            m = self.shape.measures(by_key)
+        else:
+            m = metrics.line_measures_of(by_key)
         s = self.scenario.stop
         tol = s.line_tolerance if s.line_tolerance is not None else self.scenario.robots.radius
         settled = bool(len(moved) == 0 or float(moved.max()) < s.tolerance)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -10,6 +11,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from sim.errors import ScenarioError
+from sim.formation import ShapeTruth
 from sim.obstacles import clearance_ok
 from sim.scenario import Scenario
 
@@ -70,6 +72,8 @@ def _line_fits(
     obstacle's side of it cannot get past there to its slot: it must cross the line,
     through its neighbours' discs, or go all the way round the obstacle.
     """
+    if s.shaped:
+        return shape_fits(values, ids, pos, s)
     if not s.robots.fit_line:
         return True
     passage = 2 * (2 * s.robots.radius + s.avoidance.margin)
@@ -78,25 +82,46 @@ def _line_fits(
     return not line_blocked(values, ids, pos, s, room=passage)
 
 
+def shape_fits(values: np.ndarray, ids: np.ndarray, pos: np.ndarray, s: Scenario) -> bool:
+    """A shape anchored at the min and reaching toward the max has every slot inside the
+    world and clear of every obstacle, with the margin (SPEC §10)."""
+    order = np.lexsort((ids, values))
+    room = s.robots.radius + s.avoidance.margin
+    ideal, inside = ShapeTruth(s.formation.shape, s.spacing).fits(pos[order], s.world.size, room)
+    return bool(inside.all()) and bool(clearance_ok(ideal, s, s.avoidance.margin).all())
+
+
 def _random_positions(rng: np.random.Generator, s: Scenario) -> np.ndarray | None:
     """Uniform discs clear of each other and of obstacles, by rejection in batches."""
     n, radius, gap = s.n, s.robots.radius, s.avoidance.margin
     w, h = s.world.size
     lo = np.array([radius, radius])
     hi = np.array([w - radius, h - radius])
-    pts = np.empty((0, 2))
+    pts: list[tuple[float, float]] = []
     min_d = 2 * radius + gap
+    near = min_d * min_d
+    # accepted discs by grid cell, cells a little over one disc distance wide: a disc that
+    # is too near lies in one of the nine cells around, so only those are compared
+    cell = min_d * 1.01
+    grid: dict[tuple[int, int], list[tuple[float, float]]] = {}
     stalled = 0
     for _ in range(MAX_BATCHES):
         cand = rng.uniform(lo, hi, size=(max(16, 2 * (n - len(pts))), 2))
         cand = cand[clearance_ok(cand, s, gap)]
         before = len(pts)
-        for c in cand:
-            if len(pts) and np.min(np.sum((pts - c) ** 2, axis=1)) < min_d**2:
+        for cx, cy in cand.tolist():
+            gx, gy = math.floor(cx / cell), math.floor(cy / cell)
+            if any(
+                (px - cx) * (px - cx) + (py - cy) * (py - cy) < near
+                for i in (gx - 1, gx, gx + 1)
+                for j in (gy - 1, gy, gy + 1)
+                for px, py in grid.get((i, j), ())
+            ):
                 continue
-            pts = np.vstack([pts, c])
+            pts.append((cx, cy))
+            grid.setdefault((gx, gy), []).append((cx, cy))
             if len(pts) == n:
-                return pts
+                return np.array(pts)
         stalled = stalled + 1 if len(pts) == before else 0
         if stalled >= STALL_BATCHES:
             return None
@@ -127,6 +152,8 @@ def make_layout(s: Scenario, rng: np.random.Generator, source: str = "scenario")
     n = s.n
     ids = np.arange(n)
     need = line_length_needed(n, r.radius, s.avoidance.margin) if r.fit_line else 0.0
+    if s.shaped:
+        need = 0.0
     w, h = s.world.size
     if need > np.hypot(w - 2 * r.radius, h - 2 * r.radius):
         raise ScenarioError(
@@ -164,6 +191,12 @@ def make_layout(s: Scenario, rng: np.random.Generator, source: str = "scenario")
         "fit_line": f"min-max distance never reached {need:.1f}, or the min-max segment "
         "always crossed an obstacle (fit_line)",
     }[worst]
+    if worst == "fit_line" and s.shaped:
+        what = (
+            f"the {s.formation.shape} anchored at the min and reaching toward the max never "
+            "fit inside the world clear of obstacles (formation)"
+        )
+    key = "formation" if worst == "fit_line" and s.shaped else "robots"
     raise ScenarioError(
-        source, f"random placement failed after {sum(failures.values())} tries: {what}", "robots"
+        source, f"random placement failed after {sum(failures.values())} tries: {what}", key
     )

@@ -7,9 +7,11 @@ import math
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from controllers.shapes import loose, rotate, slot_points
 from sim.errors import ScenarioError
 
 
@@ -118,6 +120,15 @@ class Sorting(_Strict):
     line_of_sight: bool | None = None
 
 
+class Formation(_Strict):
+    """SPEC §10: what the swarm sorts itself into. ``spacing`` (centre distance between
+    neighbours along the shape) is for the ring, square and spiral; the line's is set by
+    its two ends."""
+
+    shape: Literal["line", "ring", "square", "spiral"] = "line"
+    spacing: float | None = Field(default=None, gt=0, le=1e6)
+
+
 class Bus(_Strict):
     drop: float = Field(default=0.0, ge=0, le=1)
     delay: int = Field(default=0, ge=0)
@@ -179,8 +190,20 @@ class Scenario(_Strict):
     sensing: Sensing = Sensing()
     physics: Physics = Physics()
     stop: Stop = Stop()
+    formation: Formation = Formation()
     obstacles: tuple[Obstacle, ...] = ()
     events: tuple[Event, ...] = ()
+
+    @property
+    def spacing(self) -> float:
+        """The formation's spacing: as given, or touching plus the margin plus 0.1."""
+        given = self.formation.spacing
+        return given if given is not None else 2 * self.robots.radius + self.avoidance.margin + 0.1
+
+    @property
+    def shaped(self) -> bool:
+        """Whether the formation is a shape other than the line (SPEC §10)."""
+        return self.formation.shape != "line"
 
     @property
     def line_of_sight(self) -> bool:
@@ -271,6 +294,7 @@ def from_dict(data: Any, source: str = "<dict>", name: str | None = None) -> Sce
     _check_obstacles(scenario, source)
     _check_explicit_robots(scenario, source)
     _check_events(scenario, source)
+    _check_formation(scenario, source)
     return scenario
 
 
@@ -453,3 +477,74 @@ def _check_events(s: Scenario, source: str) -> None:
                 raise ScenarioError(source, "value must be a finite number", f"{key}.value")
             alive.add(spec.id)
             ever.add(spec.id)
+
+
+def _check_formation(s: Scenario, source: str) -> None:
+    """A shape needs the slots rule, room between neighbours for two discs and the margin,
+    neighbours within radio reach, and a world it fits in at some orientation."""
+    f = s.formation
+    if not s.shaped:
+        if f.spacing is not None:
+            raise ScenarioError(
+                source,
+                "the line's spacing is set by its two ends; spacing is for ring, square and spiral",
+                "formation.spacing",
+            )
+        return
+    if s.sorting.rule != "slots":
+        raise ScenarioError(
+            source,
+            f"a {f.shape} needs sorting.rule: slots (the paper's rule forms only the line)",
+            "formation.shape",
+        )
+    r = s.robots
+    touch = 2 * r.radius + s.avoidance.margin
+    # the closest two slots of a shape are a little nearer than the spacing (shapes.py)
+    near = s.spacing * closest_slot_factor(f.shape, s.n)
+    if near < touch - 1e-9:
+        raise ScenarioError(
+            source,
+            f"{s.spacing:g} brings two slots of the {f.shape} within {near:.3g} of each other, "
+            f"below 2 * robots.radius + avoidance.margin = {touch:g}",
+            "formation.spacing",
+        )
+    reach = r.comm_range - r.speed - 0.5  # the safe link of controllers/params.py
+    if s.spacing > reach:
+        raise ScenarioError(
+            source,
+            f"{s.spacing:g} is beyond the longest tree edge a robot keeps ({reach:g}, "
+            "robots.comm_range - robots.speed - 0.5): neighbours on the shape could not "
+            "stay in touch",
+            "formation.spacing",
+        )
+    w, h = s.world.size
+    span = shape_span(f.shape, s.n, s.spacing * loose(f.shape, tight=False))
+    room = 2 * (r.radius + s.avoidance.margin)
+    if not any(sw + room <= w and sh + room <= h for sw, sh in span):
+        sw, sh = min(span, key=lambda wh: max(wh[0] - w, wh[1] - h))
+        raise ScenarioError(
+            source,
+            f"a {f.shape} of {s.n} robots at spacing {s.spacing:g} spans {sw:.1f} x {sh:.1f}"
+            f"{' while the sort inserts robots' if loose(f.shape, tight=False) != 1 else ''}; "
+            f"it does not fit in the world ({w:g} x {h:g}) at any orientation",
+            "formation",
+        )
+
+
+def closest_slot_factor(shape: str, n: int) -> float:
+    """The smallest distance between two slots of the shape, in spacings."""
+    pts = slot_points(shape, min(n, 64), 1.0)
+    d = np.hypot(*(pts[:, None, :] - pts[None, :, :]).transpose(2, 0, 1))
+    d[np.diag_indices(len(pts))] = np.inf
+    return float(d.min())
+
+
+def shape_span(shape: str, n: int, spacing: float) -> list[tuple[float, float]]:
+    """Width and height of the shape's slots, turned every 5 degrees."""
+    pts = slot_points(shape, n, spacing)
+    out = []
+    for deg in range(0, 180, 5):
+        q = rotate(pts, math.radians(deg))
+        ext = q.max(axis=0) - q.min(axis=0)
+        out.append((float(ext[0]), float(ext[1])))
+    return out

@@ -119,6 +119,16 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.leaving = 0  # rounds left asking my children to take my parent (0: not)
         self.detour = 0  # rounds left on my own way round, hanging from a new parent
         self._go_round: int | None = None  # the round I joined a tree that goes
+        # a formation other than the line (controllers/shapes.py): the robots in my
+        # subtree, in the tree (the root's count, copied down), and the shape's heading in
+        # the root's frame, which the root fixes once it knows where the max is
+        self.shaped = self.slots and self.opts.shape != "line"
+        self.size = 1
+        self.count = 0
+        self.heading: float | None = None
+        self._size_since = 0  # the round the root's subtree size last changed
+        self.factor = 1.0  # on the shape's spacing this round (trees._close_up)
+        self.closing = 0  # rounds since the path came to hold every robot (0: it does not)
         # experimental line-of-sight rule: on, and rounds an operation has been held up by it
         self._sight = self.opts.line_of_sight
         self._sight_wait = 0
@@ -126,8 +136,9 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
     @property
     def anchored(self) -> bool:
         """The min and the max hold still once the tree is built (SPEC §4.3): a stretched
-        edge to them is for the other end to shrink."""
-        return self.go and (self.parent == NONE or self.key == self.gmax)
+        edge to them is for the other end to shrink. A shape other than the line has the
+        max in a slot of its own, so only the min is anchored."""
+        return self.go and (self.parent == NONE or (self.key == self.gmax and not self.shaped))
 
     def moved(self, step: Vec, held_by: tuple[int, ...] = (), walled: bool = False) -> Message:
         """My own commanded step this round, and the message that goes out after it.
@@ -255,4 +266,8 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
             need=self.need,
             follows=self.going_round,
             leaving=self.leaving > 0,
+            size=self.size if self.shaped else 0,
+            count=self.count if self.shaped else 0,
+            heading=self.heading if self.shaped else None,
+            closing=self.closing if self.shaped else 0,
         )

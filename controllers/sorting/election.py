@@ -39,6 +39,8 @@ class Election:
         self.children = [
             sn for sn, m in msgs.items() if m.parent == self.sn and m.root == self.root
         ]
+        if self.shaped:
+            self._count(msgs)
         agree = not self.lagging and all(m.root == self.root for m in msgs.values())
         self.sub_max = max([self.key, *(msgs[c].sub_max for c in self.children)])
         self.complete = (

@@ -11,12 +11,14 @@ import math
 from controllers.bug import BEHIND, ray_hits_wall
 from controllers.messages import NONE
 from controllers.readings import Readings, Vec
+from controllers.shapes import centre, slot_point
 from controllers.slots import ZERO, beside_gap, slot, turn
 
 GO_HOLD = 4  # rounds a robot holds still after its tree goes (covers a bus delay of 3)
 TUG_SLACK = 3.0  # a tugged robot gives its tugger this much room inside the safe link
 FOLLOW_GIVE = 2.0  # room a robot leaves on its edge to a neighbour that follows it
 TUG_MEMORY = 20  # rounds a robot tugged from behind a wall goes on after the tug was heard
+LANE_SEARCH = 40  # slots either side of its own that a robot in a lane looks for the nearest
 
 
 class Motion:
@@ -45,7 +47,7 @@ class Motion:
             self.need = 0.0
             return (0.0, 0.0), keep
         self.following = tugger = self._tugger(ids, rd)
-        own = self._own_goal(rd, pp, lanes=tugger == NONE)
+        own = self._own_goal(rd, pp, lanes=tugger == NONE and self.opts.shape != "spiral")
         target = self.approach
         far = nb[target] if target != NONE and target in nb else own
         self.need = 0.0 if far is None else math.hypot(*far)
@@ -213,19 +215,18 @@ class Motion:
             self._lane_not = self._lane_side if failed else 0.0
             self._lane_from = d
             self._lane_rounds, self._lane_side = self.opts.lane_rounds, 0.0
-        if self._lane_rounds == 0 or self.to_min is None or self.to_max is None:
+        frame = self._lane_frame(goal) if self._lane_rounds > 0 else None
+        if frame is None:
             return goal
         self._lane_rounds -= 1
-        ax, ay = turn(
-            (self.to_max[0] - self.to_min[0], self.to_max[1] - self.to_min[1]), -self.theta
-        )
-        norm = math.hypot(ax, ay)
-        if norm < 1e-9:
-            return goal
-        ax, ay = ax / norm, ay / norm
-        nx, ny = -ay, ax
-        mx, my = -goal[0], -goal[1]  # me, relative to my slot
-        along, across = mx * ax + my * ay, mx * nx + my * ny
+        (ax, ay), (nx, ny), along, across, outside = frame
+        if self._lane_side == 0.0 and outside != 0.0:
+            # on a ring or a square, a lane outside the shape: a slot on a corner (or on
+            # the convex side of any bend) is open to the outside, while from the inside
+            # its two neighbours stand too close together to pass between
+            plus, minus = self._walled((nx, ny), across, rd)
+            side = outside if not (plus if outside > 0 else minus) else -outside
+            self._lane_side = side if self._lane_not != side else -side
         if self._lane_side == 0.0:
             plus, minus = self._walled((nx, ny), across, rd)
             if plus != minus:  # a lane against a wall would be no lane at all
@@ -249,6 +250,67 @@ class Motion:
         w = max(0.0, min(1.0, 1.0 - abs(off) / 1.2))
         return (-ax * along * w + nx * off, -ay * along * w + ny * off)
 
+    def _lane_frame(self, goal: Vec) -> tuple[Vec, Vec, float, float, float] | None:
+        """The line's direction and normal where I am (own frame), how far along it I am
+        past my slot and how far off it, and which side of the normal is outside the
+        shape (+1, -1; 0 for the line and the spiral). The line's direction is the same
+        everywhere; a shape's is the way it runs at its slot nearest me, so that a lane
+        beside a ring or a square bends with it."""
+        if not self.shaped:
+            if self.to_min is None or self.to_max is None:
+                return None
+            ax, ay = turn(
+                (self.to_max[0] - self.to_min[0], self.to_max[1] - self.to_min[1]), -self.theta
+            )
+            norm = math.hypot(ax, ay)
+            if norm < 1e-9:
+                return None
+            ax, ay = ax / norm, ay / norm
+            nx, ny = -ay, ax
+            mx, my = -goal[0], -goal[1]  # me, relative to my slot
+            return (ax, ay), (nx, ny), mx * ax + my * ay, mx * nx + my * ny, 0.0
+        k, factor = self.dist, self.factor
+        reach = min(LANE_SEARCH, math.ceil(math.hypot(*goal) / self.opts.spacing) + 2)
+        best, j, here = math.inf, k, None
+        for i in range(k - reach, k + reach + 1):
+            v = self._shape_slot(i, factor)
+            if v is not None and 0 <= i < max(self.count, self.length):
+                d = v[0] * v[0] + v[1] * v[1]
+                if d < best:
+                    best, j, here = d, i, v
+        a, b = self._shape_slot(j - 1, factor), self._shape_slot(j + 1, factor)
+        if here is None or a is None or b is None:
+            return None
+        ax, ay = turn((b[0] - a[0], b[1] - a[1]), -self.theta)
+        norm = math.hypot(ax, ay)
+        if norm < 1e-9:
+            return None
+        ax, ay = ax / norm, ay / norm
+        nx, ny = -ay, ax
+        hx, hy = turn(here, -self.theta)  # my nearest slot, relative to me
+        mx, my = -hx, -hy  # me, relative to that slot
+        along = (j - k) * self.opts.spacing * factor + mx * ax + my * ay
+        outside = 0.0
+        c = centre(self.opts.shape, max(self.count, self.length), self.opts.spacing)
+        if c is not None:
+            # the shape's centre relative to my nearest slot, own frame
+            cx, cy = turn(c, self.heading)
+            sx, sy = self._shape_slot(0, factor) or (0.0, 0.0)
+            cx, cy = turn((sx + cx - here[0], sy + cy - here[1]), -self.theta)
+            outside = -1.0 if cx * nx + cy * ny > 0 else 1.0
+        return (ax, ay), (nx, ny), along, mx * nx + my * ny, outside
+
+    def _shape_slot(self, k: int, factor: float | None = None) -> Vec | None:
+        """Slot ``k`` of the formation relative to me, in the root's frame: my vector to the
+        min plus the slot, turned by the heading the root gave the shape, and scaled by
+        ``factor`` (default: mine this round, ``_close_up``)."""
+        if self.to_min is None or self.heading is None or self.count == 0:
+            return None
+        n = max(self.count, self.length)
+        spacing = self.opts.spacing * (self.factor if factor is None else factor)
+        px, py = turn(slot_point(self.opts.shape, max(0, min(k, n - 1)), n, spacing), self.heading)
+        return (self.to_min[0] + px, self.to_min[1] + py)
+
     def _walled(self, n: Vec, across: float, rd: Readings) -> tuple[bool, bool]:
         """Whether a sensed boundary leaves no room for a lane on the + and - sides of
         the line (``n`` its normal, ``across`` my offset from it)."""
@@ -271,6 +333,8 @@ class Motion:
         if succ is not None and bracketed:
             return beside_gap(pp, succ, self.opts.beside)
         th = self.theta
+        if pm.on_path and th is not None and self.shaped:
+            return self._shape_wait(pp, pm.dist, bracketed, nb)
         if pm.on_path and th is not None:
             # Out of sight of the robots I must get near, I still know from my parent where
             # the path runs: its successor is a spacing toward the max, and robots below
@@ -289,6 +353,29 @@ class Motion:
                 f = min(1.0, self.opts.seek / math.hypot(ex, ey))
                 return (pp[0] + ex * f, pp[1] + ey * f)
         return self._beside_parent(pp, nb)
+
+    def _shape_wait(self, pp: Vec, d: int, bracketed: bool, nb: dict[int, Vec]) -> Vec:
+        """``_waiting_point`` on a shape: the path runs along the shape's slots, so my
+        parent's successor is a slot on from my parent, and robots below (above) my key lie
+        back (on) along the shape, not toward the min (max) in a straight line."""
+        pm = self.heard[self.parent][0]
+        factor = self.close_up(pm.closing + 1 if pm.closing > 0 else 0)
+        here = self._shape_slot(d, factor)
+        if here is None:
+            return self._beside_parent(pp, nb)
+        if bracketed:
+            nxt = self._shape_slot(d + 1, factor)
+            if nxt is None:
+                return self._beside_parent(pp, nb)
+            tx, ty = turn((nxt[0] - here[0], nxt[1] - here[1]), -self.theta)
+            return beside_gap(pp, (pp[0] + tx, pp[1] + ty), self.opts.beside)
+        hops = max(1, round(self.opts.seek / self.opts.spacing))
+        below = self.key < pm.key
+        far = self._shape_slot(d - hops if below else d + hops, factor)
+        if far is None or math.hypot(far[0] - here[0], far[1] - here[1]) < 1e-9:
+            return self._beside_parent(pp, nb)
+        ex, ey = turn((far[0] - here[0], far[1] - here[1]), -self.theta)
+        return (pp[0] + ex, pp[1] + ey)
 
     def _beside_parent(self, pp: Vec, nb: dict[int, Vec]) -> Vec:
         """A branch robot waits beside its parent, off the local line of the path, so that
@@ -312,13 +399,22 @@ class Motion:
         return pp[0] / d * (d - stop), pp[1] / d * (d - stop)
 
     def _slot_goal(self) -> Vec | None:
-        """My slot on the min-max segment, if I know my rank, the length and both ends."""
+        """My slot on the min-max segment, if I know my rank, the length and both ends; on
+        a shape, my rank's slot of the shape, if I know the count and the heading too."""
         n, k = self.length, self.dist
-        if self.to_min is None or self.to_max is None or self.theta is None:
+        if self.theta is None:
             return None
-        if n < 3 or not 0 < k < n - 1:
-            return None
-        gx, gy = turn(slot(self.to_min, self.to_max, k, n), -self.theta)
+        if self.shaped:
+            here = self._shape_slot(k) if k > 0 else None
+            if here is None:
+                return None
+            gx, gy = turn(here, -self.theta)
+        else:
+            if self.to_min is None or self.to_max is None:
+                return None
+            if n < 3 or not 0 < k < n - 1:
+                return None
+            gx, gy = turn(slot(self.to_min, self.to_max, k, n), -self.theta)
         # A slot does not move once the path is sorted, but its estimate carries the
         # sensing noise of the hops it was chained over: a change of more than
         # ``goal_jump`` is news and is taken at once; a smaller one is averaged over

@@ -308,9 +308,10 @@ class Operations:
         children have taken its parent, to anyone but an end or another leaving robot.
         """
         leaving = self.leaving > 0
-        if self.parent == NONE or not (
-            leaving or (self.key == self.gmax and self.parent in self._tuggers)
-        ):
+        # on a shape the max is not anchored: it follows its parent like any path robot,
+        # and a new parent would cut the path short
+        anchored_max = self.key == self.gmax and not self.shaped
+        if self.parent == NONE or not (leaving or (anchored_max and self.parent in self._tuggers)):
             return None
         if self.children or self.round - self._accepted_at <= self.opts.jump_lock:
             return None

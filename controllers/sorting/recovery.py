@@ -19,6 +19,7 @@ class Recovery:
         self.root, self.dist, self.parent = self.key, 0, NONE
         self.stable, self.complete, self.go = 0, False, False
         self._go_round = None
+        self.count, self.heading = 0, None
         self.children = []
         self.sub_max = self.gmax = self.key
         self.on_path, self.fparent = False, NONE

@@ -9,7 +9,11 @@ import math
 
 from controllers.messages import NONE, Message
 from controllers.readings import Readings
+from controllers.shapes import loose, slot_point
 from controllers.slots import ZERO, theta_from, turn
+
+COUNT_SETTLE = 10  # rounds the root's subtree size stands still before it is the count
+CLOSE_PACE = 0.5  # of a robot's speed: how fast the outermost slot moves as a shape closes
 
 
 class Trees:
@@ -34,12 +38,32 @@ class Trees:
                 self.gmax = max(pm.gmax, self.sub_max)
                 self.dist = pm.dist + 1
         self.on_path = self.sub_max == self.gmax
+        if self.shaped:
+            self._count(msgs)
         self.fparent = NONE
         if self.on_path and self.key != self.gmax:
             for c in self.children:
                 if msgs[c].sub_max == self.gmax:
                     self.fparent = c
                     break
+
+    def _count(self, msgs: dict[int, Message]) -> None:
+        """Robots in the tree: a convergecast of subtree sizes, which the root takes as the
+        count once its own size has stood still for ``COUNT_SETTLE`` rounds (while a robot
+        changes parent, the old and the new parent may both count it, or neither), and
+        which every robot copies from its parent."""
+        size = 1 + sum(msgs[c].size for c in self.children)
+        if size != self.size:
+            self.size, self._size_since = size, self.round
+        if self.parent == NONE:
+            if self.round - self._size_since >= COUNT_SETTLE:
+                self.count = self.size
+        else:
+            pm = msgs.get(self.parent)
+            if pm is not None and pm.count > 0:
+                self.count = pm.count
+                if pm.heading is not None:
+                    self.heading = pm.heading
 
     def _fresh(self, sn: int) -> Message | None:
         """The message ``sn`` sent lately, in my epoch and under my root, or None."""
@@ -164,13 +188,40 @@ class Trees:
                     ex, ey = turn(nb[a.sn], th)
                     self.to_min = (ex + a.to_min[0], ey + a.to_min[1])
         self.to_max, self.length = None, 0
+        closing = 0
         if self.key == self.gmax:
             self.to_max, self.length = ZERO, self.dist + 1
+            whole = self.shaped and 0 < self.count <= self.length
+            closing = self.closing + 1 if whole else 0
         elif self.on_path and fm is not None and fm.parent == self.sn:
             down = self._walk(self.fparent, True, rd)
             if down is not None:
                 z, _ = down
                 self.length = z.length
+                closing = z.closing + 1 if z.closing > 0 else 0  # its word is a round old
                 if z.to_max is not None and th is not None:
                     ex, ey = turn(nb[z.sn], th)
                     self.to_max = (ex + z.to_max[0], ey + z.to_max[1])
+        if self.shaped and self.parent == NONE and self.heading is None:
+            # the shape reaches out toward where the max is when motion starts; the max
+            # holds still until it hears this heading, so it is where it was placed
+            tm = self.to_max
+            if tm is not None and math.hypot(*tm) > 1e-9:
+                self.heading = math.atan2(tm[1], tm[0])
+        if self.shaped:
+            self.closing = closing
+            self.factor = self.close_up(closing)
+
+    def close_up(self, closing: int) -> float:
+        """The factor on the shape's spacing, ``closing`` rounds after the path came to
+        hold every robot: ``shapes.LOOSE`` before, then down to 1 at a pace that moves the
+        outermost slot at ``CLOSE_PACE`` of a robot's speed. The max counts the rounds and
+        the count travels back along the path with its length, so every robot closes up
+        with the others, and the shape keeps its gaps between arms until the end."""
+        top = loose(self.opts.shape, tight=False)
+        if top == 1.0 or closing == 0:
+            return top
+        n = self.count
+        out = math.hypot(*slot_point(self.opts.shape, n - 1, n, self.opts.spacing))
+        rate = CLOSE_PACE * self.hw.speed / max(out, 1e-9)
+        return max(1.0, top - (closing - 1) * rate)

@@ -1,0 +1,141 @@
+"""Formations beyond the line (SPEC §10): the shapes' geometry, the truth measured against
+them, small runs checked from true final positions alone, and bad shape parameters."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from controllers.shapes import slot_points
+from sim import scenario as sc
+from sim.errors import ScenarioError
+from sim.formation import ShapeTruth
+from sim.loop import Simulation
+
+SHAPES = ("ring", "square", "spiral")
+
+
+@pytest.mark.parametrize("shape", SHAPES)
+@pytest.mark.parametrize("n", [7, 30, 121])
+def test_slots_are_one_spacing_apart_and_never_closer(shape, n):
+    p = slot_points(shape, n, 1.2)
+    assert np.allclose(p[0], 0.0)
+    steps = np.hypot(*np.diff(p, axis=0).T)
+    assert np.allclose(steps, 1.2, atol=0.05), steps.min()
+    d = np.hypot(*(p[:, None] - p[None]).transpose(2, 0, 1))
+    d[np.diag_indices(n)] = np.inf
+    assert d.min() >= 1.2 * 0.95  # discs that fit at the spacing on a line fit here
+    if shape == "square" or (shape == "ring" and n >= 10):
+        # a robot inside can pass between the two neighbours of any slot (a ring of
+        # fewer than 10 bends too tightly for that)
+        assert np.hypot(*(p[2:] - p[:-2]).T).min() >= 2 * 0.5 + 2 * 0.1 + 1.0
+
+
+def test_shapes_reach_out_along_the_heading():
+    for shape in SHAPES:
+        p = slot_points(shape, 60, 1.2)
+        assert p[:, 0].mean() > 0 and abs(p[:, 1].mean()) < 0.25 * np.abs(p).max()
+    ring = slot_points("ring", 60, 1.2)
+    assert np.hypot(*(ring - [60 * 1.2 / (2 * math.pi), 0]).T) == pytest.approx(
+        np.full(60, 60 * 1.2 / (2 * math.pi))
+    )
+    spiral = slot_points("spiral", 400, 1.2)
+    r = np.hypot(*spiral.T)
+    assert np.all(np.diff(r[1:]) > 0)  # key order runs outward from the min at the centre
+
+
+@pytest.mark.parametrize("shape", SHAPES)
+def test_truth_of_a_perfect_shape_turned_and_moved(shape):
+    t = ShapeTruth(shape, 1.2)
+    p = np.array([3.0, -7.0]) + t.slots(np.zeros(2), 0.8, 40)
+    m = t.measures(p)
+    assert m["error_max"] < 1e-9 and m["inversions"] == 0
+    assert m["spacing_min"] == pytest.approx(1.2, abs=0.05)
+    assert t.fit(p) == pytest.approx(0.8)
+    assert t.slot_errors(p).max() < 1e-9
+
+
+@pytest.mark.parametrize("shape", SHAPES)
+def test_truth_sees_a_robot_off_the_shape_and_two_out_of_order(shape):
+    t = ShapeTruth(shape, 1.2)
+    p = t.slots(np.zeros(2), 0.0, 40)
+    off = p.copy()
+    k = 20
+    normal = np.array([-(p[k + 1] - p[k - 1])[1], (p[k + 1] - p[k - 1])[0]])
+    off[k] += 0.4 * normal / np.hypot(*normal)
+    assert t.measures(off)["error_max"] == pytest.approx(0.4, abs=0.05)
+    swapped = p.copy()
+    swapped[[10, 11]] = swapped[[11, 10]]
+    m = t.measures(swapped)
+    assert m["inversions"] >= 1 and m["error_max"] < 1e-6
+
+
+def _by_key(sim: Simulation) -> np.ndarray:
+    pos = sim.positions_by_id()
+    return np.array([pos[i] for i in sorted(sim.robots, key=lambda i: (sim.values[i], i))])
+
+
+def _best_fit_error(shape: str, p: np.ndarray) -> float:
+    """Largest distance of a robot from the slot of its rank, the shape anchored at the min
+    and turned every tenth of a degree: the test's own fit, not the simulator's."""
+    ideal = slot_points(shape, len(p), 1.2)
+    q = p - p[0]
+    best = math.inf
+    for a in np.radians(np.arange(0, 360, 0.1)):
+        c, s = math.cos(a), math.sin(a)
+        rot = ideal @ np.array([[c, s], [-s, c]])
+        best = min(best, float(np.hypot(*(rot - q).T).max()))
+    return best
+
+
+@pytest.mark.parametrize(("shape", "seed"), [("ring", 0), ("square", 1), ("spiral", 0)])
+def test_thirty_robots_form_the_shape_collision_free(shape, seed):
+    side = round(100 * math.sqrt(30 / 60), 1)
+    s = sc.from_dict(
+        {
+            "seed": seed,
+            "world": {"size": [side, side]},
+            "robots": {"count": 30},
+            "formation": {"shape": shape},
+            "stop": {"until": "line", "max_rounds": 1500},
+        }
+    )
+    sim = Simulation(s)
+    res = sim.run()
+    p = _by_key(sim)
+    assert _best_fit_error(shape, p) <= 0.5  # every robot within a radius of its slot
+    assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
+    assert res.line["formed"] and res.line["round"] is not None
+    # the min stayed where it was placed: it anchors the shape
+    assert res.rounds >= res.lower_bound_rounds
+
+
+@pytest.mark.parametrize(
+    ("formation", "key", "words"),
+    [
+        ({"shape": "hexagon"}, "formation.shape", "ring"),
+        ({"shape": "ring", "spacing": 0.9}, "formation.spacing", "2 * robots.radius"),
+        ({"shape": "spiral", "spacing": 30}, "formation.spacing", "comm_range"),
+        ({"shape": "line", "spacing": 2}, "formation.spacing", "two ends"),
+        ({"shape": "ring", "spacing": 6}, "formation", "does not fit in the world"),
+    ],
+)
+def test_bad_shape_parameters_name_the_key(formation, key, words):
+    doc = {"robots": {"count": 60}, "formation": formation}
+    with pytest.raises(ScenarioError) as e:
+        sc.from_dict(doc, source="t.yaml")
+    assert e.value.key == key and words in str(e.value)
+
+
+def test_a_shape_needs_the_slots_rule(tmp_path):
+    f = tmp_path / "paper-ring.yaml"
+    f.write_text("robots: {count: 20}\nformation: {shape: ring}\nsorting: {rule: paper}\n")
+    p = subprocess.run(
+        [sys.executable, "-m", "sim.cli", "validate", str(f)], capture_output=True, text=True
+    )
+    assert p.returncode == 2 and p.stderr.count("\n") == 1
+    assert "formation.shape" in p.stderr and "slots" in p.stderr and str(f) in p.stderr
