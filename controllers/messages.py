@@ -73,4 +73,4 @@ class Message:
     size: int = 0
     count: int = 0
     heading: float | None = None
-    closing: int = 0  # rounds since the path came to hold every robot, from the max
+    closing: int = 0  # rounds since the path came to hold every robot, from the root

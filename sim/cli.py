@@ -101,6 +101,12 @@ def _parser() -> argparse.ArgumentParser:
     cmp.add_argument("--gif-size", type=int, default=320, help="width of one panel, pixels")
     cmp.add_argument("--workers", type=int, default=None)
     cmp.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler")
+    sh = sub.add_parser("shapes", help="formations (ring, square, spiral) over seeds: a table")
+    sh.add_argument("scenarios", nargs="+")
+    sh.add_argument("--seeds", default="0:10", help="A:B is seeds A..B-1")
+    sh.add_argument("--out", required=True, help="folder: runs/*.json, results.csv/.parquet")
+    sh.add_argument("--workers", type=int, default=None)
+    sh.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler")
     pl = sub.add_parser("plot", help="rounds and contacts vs number of robots, from results")
     pl.add_argument("results", nargs="+", help="result JSON files or folders of them")
     pl.add_argument("--out", default="out/plots", help="folder for the PNG files")
@@ -277,6 +283,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                 args.goal_pairs,
                 args.rule,
             )
+        if args.command == "shapes":
+            from sim.shapes_table import main as shapes_main
+
+            return shapes_main(args.scenarios, args.seeds, args.out, args.workers, args.scheduler)
         if args.command == "compare":
             from sim.compare import main as compare_main
 

@@ -139,3 +139,23 @@ def test_a_shape_needs_the_slots_rule(tmp_path):
     )
     assert p.returncode == 2 and p.stderr.count("\n") == 1
     assert "formation.shape" in p.stderr and "slots" in p.stderr and str(f) in p.stderr
+
+
+def test_the_shapes_table_counts_what_the_run_files_say(tmp_path, capsys):
+    import json
+
+    from sim.cli import main
+
+    f = tmp_path / "ring-20.yaml"
+    f.write_text(
+        "world: {size: [57.7, 57.7]}\nrobots: {count: 20}\nformation: {shape: ring}\n"
+        "stop: {until: line, max_rounds: 600}\n"
+    )
+    out = tmp_path / "out"
+    assert main(["shapes", str(f), "--seeds", "0:2", "--out", str(out), "--workers", "1"]) == 0
+    row = next(x for x in capsys.readouterr().out.splitlines() if x.startswith("| ring-20 "))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    runs = [json.loads(p.read_text())["result"] for p in (out / "runs").glob("*.json")]
+    formed = sum(r["line"]["formed"] for r in runs)
+    assert cells[1:4] == ["ring", "20", f"{formed} / 2"]
+    assert cells[6] == str(sum(r["contacts"]["robot_robot"] for r in runs))

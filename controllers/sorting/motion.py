@@ -359,7 +359,7 @@ class Motion:
         parent's successor is a slot on from my parent, and robots below (above) my key lie
         back (on) along the shape, not toward the min (max) in a straight line."""
         pm = self.heard[self.parent][0]
-        factor = self.close_up(pm.closing + 1 if pm.closing > 0 else 0)
+        factor = self.factor
         here = self._shape_slot(d, factor)
         if here is None:
             return self._beside_parent(pp, nb)
@@ -369,13 +369,16 @@ class Motion:
                 return self._beside_parent(pp, nb)
             tx, ty = turn((nxt[0] - here[0], nxt[1] - here[1]), -self.theta)
             return beside_gap(pp, (pp[0] + tx, pp[1] + ty), self.opts.beside)
-        hops = max(1, round(self.opts.seek / self.opts.spacing))
-        below = self.key < pm.key
-        far = self._shape_slot(d - hops if below else d + hops, factor)
-        if far is None or math.hypot(far[0] - here[0], far[1] - here[1]) < 1e-9:
+        # a few slots on from my parent, toward the robots I must hear to jump on, and
+        # beside the shape on my side of it, not in the way of the robots on it
+        hops = max(1, round(self.opts.seek / (self.opts.spacing * factor)))
+        f = d - hops if self.key < pm.key else d + hops
+        a, b = self._shape_slot(f - 1, factor), self._shape_slot(f + 1, factor)
+        if a is None or b is None or math.hypot(b[0] - a[0], b[1] - a[1]) < 1e-9:
             return self._beside_parent(pp, nb)
-        ex, ey = turn((far[0] - here[0], far[1] - here[1]), -self.theta)
-        return (pp[0] + ex, pp[1] + ey)
+        ax, ay = turn((a[0] - here[0], a[1] - here[1]), -self.theta)
+        bx, by = turn((b[0] - here[0], b[1] - here[1]), -self.theta)
+        return beside_gap((pp[0] + ax, pp[1] + ay), (pp[0] + bx, pp[1] + by), self.opts.beside)
 
     def _beside_parent(self, pp: Vec, nb: dict[int, Vec]) -> Vec:
         """A branch robot waits beside its parent, off the local line of the path, so that

@@ -13,6 +13,7 @@ from controllers.shapes import loose, slot_point
 from controllers.slots import ZERO, theta_from, turn
 
 COUNT_SETTLE = 10  # rounds the root's subtree size stands still before it is the count
+COUNT_DROP = 100  # rounds it stands still before a smaller size is the count
 CLOSE_PACE = 0.5  # of a robot's speed: how fast the outermost slot moves as a shape closes
 
 
@@ -56,7 +57,12 @@ class Trees:
         if size != self.size:
             self.size, self._size_since = size, self.round
         if self.parent == NONE:
-            if self.round - self._size_since >= COUNT_SETTLE:
+            # a size that stood still long enough is the count: soon if it is more (a new
+            # robot, or the first count), late if it is less, as a robot on its way from
+            # one parent to another can be missing from both for a while, and a count
+            # too low would close a spiral before its last robots are in
+            settle = COUNT_SETTLE if self.size > self.count else COUNT_DROP
+            if self.round - self._size_since >= settle:
                 self.count = self.size
         else:
             pm = msgs.get(self.parent)
@@ -177,28 +183,27 @@ class Trees:
         self.succ_key = fm.key if fm is not None else None
         th = self.theta
         self.to_min = None
+        # a round without word from up the tree keeps my count of rounds going
+        closing = self.closing + 1 if self.closing > 0 else 0
         if self.parent == NONE:
             self.to_min = ZERO
         else:
             up = self._walk(self.parent, False, rd)
             if up is not None:
                 a, hops = up
+                closing = a.closing + 1 if a.closing > 0 else 0  # its word is a round old
                 self.dist = a.dist + hops
                 if a.to_min is not None and th is not None:
                     ex, ey = turn(nb[a.sn], th)
                     self.to_min = (ex + a.to_min[0], ey + a.to_min[1])
         self.to_max, self.length = None, 0
-        closing = 0
         if self.key == self.gmax:
             self.to_max, self.length = ZERO, self.dist + 1
-            whole = self.shaped and 0 < self.count <= self.length
-            closing = self.closing + 1 if whole else 0
         elif self.on_path and fm is not None and fm.parent == self.sn:
             down = self._walk(self.fparent, True, rd)
             if down is not None:
                 z, _ = down
                 self.length = z.length
-                closing = z.closing + 1 if z.closing > 0 else 0  # its word is a round old
                 if z.to_max is not None and th is not None:
                     ex, ey = turn(nb[z.sn], th)
                     self.to_max = (ex + z.to_max[0], ey + z.to_max[1])
@@ -209,15 +214,19 @@ class Trees:
             if tm is not None and math.hypot(*tm) > 1e-9:
                 self.heading = math.atan2(tm[1], tm[0])
         if self.shaped:
+            if self.parent == NONE:
+                whole = 0 < self.count <= self.length
+                closing = self.closing + 1 if whole else 0
             self.closing = closing
             self.factor = self.close_up(closing)
 
     def close_up(self, closing: int) -> float:
-        """The factor on the shape's spacing, ``closing`` rounds after the path came to
-        hold every robot: ``shapes.LOOSE`` before, then down to 1 at a pace that moves the
-        outermost slot at ``CLOSE_PACE`` of a robot's speed. The max counts the rounds and
-        the count travels back along the path with its length, so every robot closes up
-        with the others, and the shape keeps its gaps between arms until the end."""
+        """The factor on the shape's spacing, ``closing`` rounds after the root learnt the
+        path holds every robot: ``shapes.LOOSE`` before, then down to 1 at a pace that
+        moves the outermost slot at ``CLOSE_PACE`` of a robot's speed. The root counts the
+        rounds and the count travels down the tree with the vector to the min, so the
+        shape closes up from the inside out: a robot starts a little after the robots
+        inside it, never before, and cannot shut one of them out of its slot."""
         top = loose(self.opts.shape, tight=False)
         if top == 1.0 or closing == 0:
             return top
