@@ -52,3 +52,7 @@ class Election:
         if self.parent == NONE and self.complete and msgs:
             self.go = True
             self.gmax = self.sub_max
+            if self.shaped:
+                # every subtree reported complete with its size: the count is exact now,
+                # and the sort's changes of parent may keep it from standing still later
+                self.count = self.size

@@ -14,6 +14,7 @@ from controllers.slots import ZERO, theta_from, turn
 
 COUNT_SETTLE = 10  # rounds the root's subtree size stands still before it is the count
 COUNT_DROP = 100  # rounds it stands still before a smaller size is the count
+CLOSE_HOLD = 20  # rounds a whole path stays loose: the last robot in makes room for itself
 CLOSE_PACE = 0.5  # of a robot's speed: how fast the outermost slot moves as a shape closes
 
 
@@ -222,15 +223,16 @@ class Trees:
 
     def close_up(self, closing: int) -> float:
         """The factor on the shape's spacing, ``closing`` rounds after the root learnt the
-        path holds every robot: ``shapes.LOOSE`` before, then down to 1 at a pace that
-        moves the outermost slot at ``CLOSE_PACE`` of a robot's speed. The root counts the
-        rounds and the count travels down the tree with the vector to the min, so the
-        shape closes up from the inside out: a robot starts a little after the robots
-        inside it, never before, and cannot shut one of them out of its slot."""
+        path holds every robot: ``shapes.LOOSE`` before and for ``CLOSE_HOLD`` rounds
+        more (an insertion moves every robot beyond it one loose slot on), then down to 1
+        at a pace that moves the outermost slot at ``CLOSE_PACE`` of a robot's speed. The
+        root counts the rounds and the count travels down the tree with the vector to the
+        min, so the shape closes up from the inside out: a robot starts a little after the
+        robots inside it, never before, and cannot shut one of them out of its slot."""
         top = loose(self.opts.shape, tight=False)
         if top == 1.0 or closing == 0:
             return top
         n = self.count
         out = math.hypot(*slot_point(self.opts.shape, n - 1, n, self.opts.spacing))
         rate = CLOSE_PACE * self.hw.speed / max(out, 1e-9)
-        return max(1.0, top - (closing - 1) * rate)
+        return max(1.0, top - max(0, closing - CLOSE_HOLD) * rate)
