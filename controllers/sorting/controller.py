@@ -129,6 +129,8 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self._size_since = 0  # the round the root's subtree size last changed
         self.factor = 1.0  # on the shape's spacing this round (trees._close_up)
         self.closing = 0  # rounds since the path came to hold every robot (0: it does not)
+        self._stalled = 0  # rounds in a row I followed a tugger without moving (shapes)
+        self._untugged_until = 0  # till this round I go my own way, tugged or not
         # experimental line-of-sight rule: on, and rounds an operation has been held up by it
         self._sight = self.opts.line_of_sight
         self._sight_wait = 0
@@ -150,6 +152,8 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.held_by = held_by if self.slots else ()
         if self.slots:
             self._pin(walled)
+        if self.shaped:
+            self._tug_stalled(step)
         sx, sy = step
         if sx == 0.0 and sy == 0.0:
             return self._message()

@@ -18,6 +18,8 @@ GO_HOLD = 4  # rounds a robot holds still after its tree goes (covers a bus dela
 TUG_SLACK = 3.0  # a tugged robot gives its tugger this much room inside the safe link
 FOLLOW_GIVE = 2.0  # room a robot leaves on its edge to a neighbour that follows it
 TUG_MEMORY = 20  # rounds a robot tugged from behind a wall goes on after the tug was heard
+TUG_PATIENCE = 8  # rounds standing still behind a tugger before I go my own way (shapes)
+UNTUGGED = 60  # and for how long
 LANE_SEARCH = 40  # slots either side of its own that a robot in a lane looks for the nearest
 
 
@@ -127,6 +129,8 @@ class Motion:
         undone as soon as the tugger took it."""
         nb = rd.neighbours
         now = self.round
+        if now < self._untugged_until:
+            return NONE
         live = [sn for sn in self._tuggers if sn in ids]
         if live:
             self._tug = (max(live, key=lambda sn: math.hypot(*nb[sn])), now + TUG_MEMORY)
@@ -138,6 +142,21 @@ class Motion:
             self._tug = (NONE, 0)
             return NONE
         return sn
+
+    def _tug_stalled(self, step: Vec) -> None:
+        """On a ring or a square, the tugger can be across the shape from me, behind a row
+        of robots that follow-the-gap finds no way through: following it, I stand still,
+        it waits for me, and neither reaches its slot. After ``TUG_PATIENCE`` such rounds
+        I go my own way, round the shape, for ``UNTUGGED`` rounds."""
+        if self.following == NONE:
+            self._stalled = 0
+            return
+        still = math.hypot(*step) < self.opts.lane_progress / 10
+        self._stalled = self._stalled + 1 if still else 0
+        if self._stalled >= TUG_PATIENCE:
+            self._stalled = 0
+            self._tug = (NONE, 0)
+            self._untugged_until = self.round + UNTUGGED
 
     def _own_goal(self, rd: Readings, pp: Vec, lanes: bool) -> Vec | None:
         """Where my own part of the sort takes me (before any tug); None: hold still.
