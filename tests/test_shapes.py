@@ -159,3 +159,21 @@ def test_the_shapes_table_counts_what_the_run_files_say(tmp_path, capsys):
     formed = sum(r["line"]["formed"] for r in runs)
     assert cells[1:4] == ["ring", "20", f"{formed} / 2"]
     assert cells[6] == str(sum(r["contacts"]["robot_robot"] for r in runs))
+
+
+def test_a_ring_that_loses_its_min_forms_again_round_the_next():
+    """The new root keeps the shape's heading (in its own frame) instead of turning the
+    ring toward the max, which sits next to the old min."""
+    s = sc.from_dict(
+        {
+            "robots": {"count": 60},
+            "formation": {"shape": "ring"},
+            "events": [{"round": 150, "remove_rank": [0]}],
+            "stop": {"until": "line", "max_rounds": 1500},
+        }
+    )
+    sim = Simulation(s)
+    res = sim.run()
+    assert len(sim.removed) == 1 and len(sim.robots) == 59
+    assert _best_fit_error("ring", _by_key(sim)) <= 0.5
+    assert res.contacts["robot_robot"] == 0

@@ -126,6 +126,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.size = 1
         self.count = 0
         self.heading: float | None = None
+        self.kept_heading: float | None = None  # the shape's, in my frame, from before a fault
         self._size_since = 0  # the round the root's subtree size last changed
         self.factor = 1.0  # on the shape's spacing this round (trees._close_up)
         self.closing = 0  # rounds since the path came to hold every robot (0: it does not)

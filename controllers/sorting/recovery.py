@@ -8,6 +8,7 @@ import math
 
 from controllers.messages import NONE, Message
 from controllers.readings import Readings
+from controllers.slots import wrap
 
 
 class Recovery:
@@ -19,6 +20,10 @@ class Recovery:
         self.root, self.dist, self.parent = self.key, 0, NONE
         self.stable, self.complete, self.go = 0, False, False
         self._go_round = None
+        if self.heading is not None and self.theta is not None:
+            # the shape's heading in my own frame: should I be the new root, the shape
+            # keeps its orientation instead of turning toward wherever the max is now
+            self.kept_heading = wrap(self.heading - self.theta)
         self.count, self.heading = 0, None
         self.children = []
         self.sub_max = self.gmax = self.key

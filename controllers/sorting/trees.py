@@ -210,9 +210,13 @@ class Trees:
                     self.to_max = (ex + z.to_max[0], ey + z.to_max[1])
         if self.shaped and self.parent == NONE and self.heading is None:
             # the shape reaches out toward where the max is when motion starts; the max
-            # holds still until it hears this heading, so it is where it was placed
+            # holds still until it hears this heading, so it is where it was placed. A
+            # root elected after a fault keeps the heading of the shape the swarm has
+            # been building (in my frame, which is the root's now)
             tm = self.to_max
-            if tm is not None and math.hypot(*tm) > 1e-9:
+            if self.kept_heading is not None:
+                self.heading = self.kept_heading
+            elif tm is not None and math.hypot(*tm) > 1e-9:
                 self.heading = math.atan2(tm[1], tm[0])
         if self.shaped:
             if self.parent == NONE:
