@@ -31,8 +31,6 @@ import math
 
 import numpy as np
 
-SHAPES = ("line", "ring", "square", "spiral")
-
 # A spiral fills a disc: once its arms are packed, a robot to be inserted in the middle of
 # the path has nowhere to wait and no way in. While the sort is still inserting robots,
 # the spiral is this many times larger (slots and turns alike), so that a robot waits
@@ -41,9 +39,9 @@ SHAPES = ("line", "ring", "square", "spiral")
 LOOSE = {"spiral": 5.0}
 
 
-def loose(shape: str, tight: bool) -> float:
-    """The factor on the spacing while the sort inserts robots (1 once ``tight``)."""
-    return 1.0 if tight else LOOSE.get(shape, 1.0)
+def loose(shape: str) -> float:
+    """The factor on the spacing while the sort inserts robots."""
+    return LOOSE.get(shape, 1.0)
 
 
 def centre(shape: str, n: int, spacing: float) -> tuple[float, float] | None:
@@ -133,8 +131,6 @@ def slot_point(shape: str, k: int, n: int, spacing: float) -> tuple[float, float
         phi = _spiral_phi((k - 1) * spacing / b)
         r = b * phi
         return (r * math.cos(phi - 2 * math.pi), r * math.sin(phi - 2 * math.pi))
-    if shape == "line":  # evenly along +x, one spacing apart (only the truth uses it)
-        return (k * spacing, 0.0)
     raise ValueError(f"unknown shape {shape!r}")
 
 
@@ -178,8 +174,6 @@ def curve(shape: str, n: int, spacing: float, per_slot: int = 8) -> tuple[np.nda
         pts = np.column_stack([r * np.cos(phi - 2 * math.pi), r * np.sin(phi - 2 * math.pi)])
         first = ks <= 1
         pts[first] = np.column_stack([ks[first] * spacing, np.zeros(int(first.sum()))])
-    elif shape == "line":
-        pts = np.column_stack([ks * spacing, np.zeros_like(ks)])
     else:
         raise ValueError(f"unknown shape {shape!r}")
     return pts, ks

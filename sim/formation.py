@@ -11,11 +11,13 @@ point, whose order along the curve must be the key order.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 from scipy.spatial import cKDTree
 
 from controllers.shapes import curve, loose, rotate, slot_points
+from sim.metrics import NO_LINE, line_block
 
 PER_SLOT = 8  # curve vertices per slot: the polyline is within 1e-3 of the curve
 
@@ -25,21 +27,23 @@ class ShapeTruth:
 
     def __init__(self, shape: str, spacing: float) -> None:
         self.shape, self.spacing = shape, spacing
-        self._cache: dict[int, tuple[np.ndarray, np.ndarray, cKDTree, np.ndarray]] = {}
+        self._curves: dict[int, tuple[np.ndarray, np.ndarray, cKDTree]] = {}
 
-    def _curve(self, n: int) -> tuple[np.ndarray, np.ndarray, cKDTree, np.ndarray]:
-        if n not in self._cache:
+    def _curve(self, n: int) -> tuple[np.ndarray, np.ndarray, cKDTree]:
+        """The fine polyline of the shape for ``n`` robots, built once (only the measures
+        need it; placement needs only the slots)."""
+        if n not in self._curves:
             pts, arc = curve(self.shape, n, self.spacing, PER_SLOT)
-            self._cache[n] = (pts, arc, cKDTree(pts), slot_points(self.shape, n, self.spacing))
-        return self._cache[n]
+            self._curves[n] = (pts, arc, cKDTree(pts))
+        return self._curves[n]
 
     def slots(self, anchor: np.ndarray, heading: float, n: int) -> np.ndarray:
         """The ``n`` slots anchored at ``anchor``, reaching out along ``heading``."""
-        return anchor + rotate(self._curve(n)[3], heading)
+        return anchor + rotate(_slots(self.shape, n, self.spacing), heading)
 
     def fit(self, p: np.ndarray) -> float:
         """The heading that brings the slots nearest ``p`` (rank order), anchored at p[0]."""
-        s = self._curve(len(p))[3]
+        s = _slots(self.shape, len(p), self.spacing)
         q = p - p[0]
         cross = float(np.sum(s[:, 0] * q[:, 1] - s[:, 1] * q[:, 0]))
         dot = float(np.sum(s[:, 0] * q[:, 0] + s[:, 1] * q[:, 1]))
@@ -50,21 +54,13 @@ class ShapeTruth:
         true positions, smallest key first."""
         n = len(p)
         if n < 2:
-            return {"error_max": 0.0, "error_mean": 0.0, "inversions": 0,
-                    "spacing_min": 0.0, "spacing_max": 0.0}  # fmt: skip
+            return dict(NO_LINE)
         heading = self.fit(p)
-        pts, arc, tree, _ = self._curve(n)
+        pts, arc, tree = self._curve(n)
         local = rotate(p - p[0], -heading)  # the robots in the shape's own frame
         err, where = _to_polyline(local, pts, arc, tree)
         where[0] = 0.0  # the anchor, where a closed curve also ends
-        gaps = np.hypot(*np.diff(p, axis=0).T)
-        return {
-            "error_max": float(err.max()),
-            "error_mean": float(err.mean()),
-            "inversions": int(np.count_nonzero(np.diff(where) < 0)),
-            "spacing_min": float(gaps.min()),
-            "spacing_max": float(gaps.max()),
-        }
+        return line_block(p, err, where)
 
     def slot_errors(self, p: np.ndarray) -> np.ndarray:
         """Distance of each robot but the min from its slot of the fitted shape."""
@@ -81,7 +77,7 @@ class ShapeTruth:
         whether each is at least ``room`` inside the world; ``p`` in key order. The world
         is convex, so a slot between the two inside it is inside too."""
         ideal = self.slots(p[0], heading_of(p), len(p))
-        factor = loose(self.shape, tight=False)
+        factor = loose(self.shape)
         if factor != 1.0:
             ideal = np.vstack([ideal, p[0] + (ideal - p[0]) * factor])
         w, h = world
@@ -93,6 +89,14 @@ class ShapeTruth:
         the min and turned toward the max, as the run anchors it; ``p`` in key order."""
         ideal = self.slots(p[0], heading, len(p))
         return math.ceil(float(np.hypot(*(p - ideal).T).max()) / speed - 1e-9)
+
+
+@lru_cache(maxsize=16)
+def _slots(shape: str, n: int, spacing: float) -> np.ndarray:
+    """``slot_points``, kept (read-only): placement asks for the same shape over and over."""
+    pts = slot_points(shape, n, spacing)
+    pts.flags.writeable = False
+    return pts
 
 
 def heading_of(p: np.ndarray) -> float:

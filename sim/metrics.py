@@ -170,8 +170,7 @@ def line_measures_of(p: np.ndarray) -> dict[str, float | int]:
     of key-adjacent robots (SPEC §4.5); ``p``: the live robots' positions, smallest key
     first."""
     if len(p) < 2:
-        return {"error_max": 0.0, "error_mean": 0.0, "inversions": 0,
-                "spacing_min": 0.0, "spacing_max": 0.0}  # fmt: skip
+        return dict(NO_LINE)
     a, b = p[0], p[-1]
     ab = b - a
     length = float(np.hypot(*ab))
@@ -179,12 +178,22 @@ def line_measures_of(p: np.ndarray) -> dict[str, float | int]:
     axis = ab / length if length > 1e-12 else np.array([1.0, 0.0])
     proj = rel @ axis if length > 1e-12 else np.zeros(len(p))
     closest = a + np.clip(proj, 0.0, length)[:, None] * axis
-    err = np.hypot(*(p - closest).T)
+    return line_block(p, np.hypot(*(p - closest).T), proj)
+
+
+# the line block of a swarm of fewer than two robots
+NO_LINE = {"error_max": 0.0, "error_mean": 0.0, "inversions": 0,
+           "spacing_min": 0.0, "spacing_max": 0.0}  # fmt: skip
+
+
+def line_block(p: np.ndarray, err: np.ndarray, along: np.ndarray) -> dict[str, float | int]:
+    """SPEC §4.5's measures from each robot's distance ``err`` from the ideal line or shape
+    and its position ``along`` it; ``p``: the robots' positions, smallest key first."""
     gaps = np.hypot(*np.diff(p, axis=0).T)
     return {
         "error_max": float(err.max()),
         "error_mean": float(err.mean()),
-        "inversions": int(np.count_nonzero(np.diff(proj) < 0)),
+        "inversions": int(np.count_nonzero(np.diff(along) < 0)),
         "spacing_min": float(gaps.min()),
         "spacing_max": float(gaps.max()),
     }

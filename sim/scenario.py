@@ -518,14 +518,14 @@ def _check_formation(s: Scenario, source: str) -> None:
             "formation.spacing",
         )
     w, h = s.world.size
-    span = shape_span(f.shape, s.n, s.spacing * loose(f.shape, tight=False))
+    span = shape_span(f.shape, s.n, s.spacing * loose(f.shape))
     room = 2 * (r.radius + s.avoidance.margin)
     if not any(sw + room <= w and sh + room <= h for sw, sh in span):
         sw, sh = min(span, key=lambda wh: max(wh[0] - w, wh[1] - h))
         raise ScenarioError(
             source,
             f"a {f.shape} of {s.n} robots at spacing {s.spacing:g} spans {sw:.1f} x {sh:.1f}"
-            f"{' while the sort inserts robots' if loose(f.shape, tight=False) != 1 else ''}; "
+            f"{' while the sort inserts robots' if loose(f.shape) != 1 else ''}; "
             f"it does not fit in the world ({w:g} x {h:g}) at any orientation",
             "formation",
         )

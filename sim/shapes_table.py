@@ -18,15 +18,14 @@ def med(xs: list[float], fmt: str) -> str:
     return format(statistics.median(xs), fmt) if xs else "-"
 
 
-def table(rows: list[dict], files: list[str]) -> str:
+def table(rows: list[dict], scenarios: dict[str, sc.Scenario]) -> str:
     head = [
         "| scenario | shape | n | formed / runs | rounds, median | rounds / lower bound, median "
         "| contacts | wall time, median (s) | wall time / (rounds x 0.1 s) |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     out = list(head)
-    for f in files:
-        s = sc.load(f)
+    for f, s in scenarios.items():
         rs = [r for r in rows if r["file"] == f]
         ok = [r for r in rs if r["status"] == "ok"]
         formed = [r for r in ok if str(r["line_formed"]) == "True"]
@@ -49,9 +48,8 @@ def table(rows: list[dict], files: list[str]) -> str:
 
 def main(files: list[str], seeds: str, out: str, workers: int | None, scheduler: str | None) -> int:
     seed_range = parse_seeds(seeds)
-    for f in files:
-        sc.load(f)  # bad input stops here, before anything runs
-    wanted = [Job(f, s, sc.load(f).avoidance.method) for f in files for s in seed_range]
+    scenarios = {f: sc.load(f) for f in files}  # bad input stops here, before anything runs
+    wanted = [Job(f, seed, s.avoidance.method) for f, s in scenarios.items() for seed in seed_range]
     with executor(workers, scheduler) as pool:
         counts = run_jobs(wanted, out, pool)
     keys = {j.key for j in wanted}
@@ -61,7 +59,7 @@ def main(files: list[str], seeds: str, out: str, workers: int | None, scheduler:
         {**row_of(r), "wall_time_s": r["result"]["wall_time_s"] if r["status"] == "ok" else None}
         for r in records
     ]
-    print(table(rows, files))
+    print(table(rows, scenarios))
     print(
         f"\nshapes: {counts['total']} runs, {counts['skipped']} already recorded, "
         f"{counts['ok']} ran, {counts['failed']} failed; runs in {Path(out) / 'runs'}; "

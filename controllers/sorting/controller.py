@@ -128,7 +128,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.heading: float | None = None
         self.kept_heading: float | None = None  # the shape's, in my frame, from before a fault
         self._size_since = 0  # the round the root's subtree size last changed
-        self.factor = 1.0  # on the shape's spacing this round (trees._close_up)
+        self.factor = 1.0  # on the shape's spacing this round (trees.close_up)
         self.closing = 0  # rounds since the path came to hold every robot (0: it does not)
         self._stalled = 0  # rounds in a row I followed a tugger without moving (shapes)
         self._untugged_until = 0  # till this round I go my own way, tugged or not

@@ -288,16 +288,16 @@ class Motion:
             nx, ny = -ay, ax
             mx, my = -goal[0], -goal[1]  # me, relative to my slot
             return (ax, ay), (nx, ny), mx * ax + my * ay, mx * nx + my * ny, 0.0
-        k, factor = self.dist, self.factor
+        k, n = self.dist, self._shape_n
         reach = min(LANE_SEARCH, math.ceil(math.hypot(*goal) / self.opts.spacing) + 2)
         best, j, here = math.inf, k, None
         for i in range(k - reach, k + reach + 1):
-            v = self._shape_slot(i, factor)
-            if v is not None and 0 <= i < max(self.count, self.length):
+            v = self._shape_slot(i)
+            if v is not None and 0 <= i < n:
                 d = v[0] * v[0] + v[1] * v[1]
                 if d < best:
                     best, j, here = d, i, v
-        a, b = self._shape_slot(j - 1, factor), self._shape_slot(j + 1, factor)
+        a, b = self._shape_slot(j - 1), self._shape_slot(j + 1)
         if here is None or a is None or b is None:
             return None
         ax, ay = turn((b[0] - a[0], b[1] - a[1]), -self.theta)
@@ -308,25 +308,31 @@ class Motion:
         nx, ny = -ay, ax
         hx, hy = turn(here, -self.theta)  # my nearest slot, relative to me
         mx, my = -hx, -hy  # me, relative to that slot
-        along = (j - k) * self.opts.spacing * factor + mx * ax + my * ay
+        along = (j - k) * self.opts.spacing * self.factor + mx * ax + my * ay
         outside = 0.0
-        c = centre(self.opts.shape, max(self.count, self.length), self.opts.spacing)
+        c = centre(self.opts.shape, n, self.opts.spacing)
         if c is not None:
-            # the shape's centre relative to my nearest slot, own frame
+            # the shape's centre relative to my nearest slot, own frame (the min, slot 0,
+            # is at my vector to it)
             cx, cy = turn(c, self.heading)
-            sx, sy = self._shape_slot(0, factor) or (0.0, 0.0)
+            sx, sy = self.to_min
             cx, cy = turn((sx + cx - here[0], sy + cy - here[1]), -self.theta)
             outside = -1.0 if cx * nx + cy * ny > 0 else 1.0
         return (ax, ay), (nx, ny), along, mx * nx + my * ny, outside
 
-    def _shape_slot(self, k: int, factor: float | None = None) -> Vec | None:
+    @property
+    def _shape_n(self) -> int:
+        """Robots the shape has slots for: the count, or the path if it is longer."""
+        return max(self.count, self.length)
+
+    def _shape_slot(self, k: int) -> Vec | None:
         """Slot ``k`` of the formation relative to me, in the root's frame: my vector to the
         min plus the slot, turned by the heading the root gave the shape, and scaled by
-        ``factor`` (default: mine this round, ``_close_up``)."""
+        this round's factor (``trees.close_up``)."""
         if self.to_min is None or self.heading is None or self.count == 0:
             return None
-        n = max(self.count, self.length)
-        spacing = self.opts.spacing * (self.factor if factor is None else factor)
+        n = self._shape_n
+        spacing = self.opts.spacing * self.factor
         px, py = turn(slot_point(self.opts.shape, max(0, min(k, n - 1)), n, spacing), self.heading)
         return (self.to_min[0] + px, self.to_min[1] + py)
 
@@ -378,21 +384,20 @@ class Motion:
         parent's successor is a slot on from my parent, and robots below (above) my key lie
         back (on) along the shape, not toward the min (max) in a straight line."""
         pm = self.heard[self.parent][0]
-        factor = self.factor
-        here = self._shape_slot(d, factor)
+        here = self._shape_slot(d)
         if here is None:
             return self._beside_parent(pp, nb)
         if bracketed:
-            nxt = self._shape_slot(d + 1, factor)
+            nxt = self._shape_slot(d + 1)
             if nxt is None:
                 return self._beside_parent(pp, nb)
             tx, ty = turn((nxt[0] - here[0], nxt[1] - here[1]), -self.theta)
             return beside_gap(pp, (pp[0] + tx, pp[1] + ty), self.opts.beside)
         # a few slots on from my parent, toward the robots I must hear to jump on, and
         # beside the shape on my side of it, not in the way of the robots on it
-        hops = max(1, round(self.opts.seek / (self.opts.spacing * factor)))
+        hops = max(1, round(self.opts.seek / (self.opts.spacing * self.factor)))
         f = d - hops if self.key < pm.key else d + hops
-        a, b = self._shape_slot(f - 1, factor), self._shape_slot(f + 1, factor)
+        a, b = self._shape_slot(f - 1), self._shape_slot(f + 1)
         if a is None or b is None or math.hypot(b[0] - a[0], b[1] - a[1]) < 1e-9:
             return self._beside_parent(pp, nb)
         ax, ay = turn((a[0] - here[0], a[1] - here[1]), -self.theta)

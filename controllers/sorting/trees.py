@@ -233,7 +233,7 @@ class Trees:
         root counts the rounds and the count travels down the tree with the vector to the
         min, so the shape closes up from the inside out: a robot starts a little after the
         robots inside it, never before, and cannot shut one of them out of its slot."""
-        top = loose(self.opts.shape, tight=False)
+        top = loose(self.opts.shape)
         if top == 1.0 or closing == 0:
             return top
         n = self.count
