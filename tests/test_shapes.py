@@ -92,7 +92,8 @@ def _best_fit_error(shape: str, p: np.ndarray) -> float:
     return best
 
 
-@pytest.mark.parametrize(("shape", "seed"), [("ring", 0), ("square", 1), ("spiral", 0)])
+# seeds no rule was developed on (development watched seeds 0-3 at this size)
+@pytest.mark.parametrize(("shape", "seed"), [("ring", 7), ("square", 8), ("spiral", 9)])
 def test_thirty_robots_form_the_shape_collision_free(shape, seed):
     side = round(100 * math.sqrt(30 / 60), 1)
     s = sc.from_dict(
