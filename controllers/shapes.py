@@ -39,6 +39,11 @@ import numpy as np
 LOOSE = {"spiral": 5.0}
 
 
+def closed(shape: str) -> bool:
+    """Whether the shape encloses its inside (ring, square): a path can hang across it."""
+    return shape in ("ring", "square")
+
+
 def loose(shape: str) -> float:
     """The factor on the spacing while the sort inserts robots."""
     return LOOSE.get(shape, 1.0)
@@ -52,6 +57,20 @@ def centre(shape: str, n: int, spacing: float) -> tuple[float, float] | None:
         big, c = _square(square_side(n))
         return (spacing * math.hypot(big / 2 - c, big / 2), 0.0)
     return None
+
+
+def outside(shape: str, n: int, spacing: float, p: tuple[float, float]) -> float:
+    """How far the point ``p`` (the shape's own frame) lies outside a closed shape's curve;
+    negative inside: from the centre for a ring, along the nearer axis for a square."""
+    if shape == "ring":
+        r = n * spacing / (2 * math.pi)
+        return math.hypot(p[0] - r, p[1]) - r
+    big, c = _square(square_side(n))
+    cx, cy = big / 2 - c, big / 2
+    norm = math.hypot(cx, cy)
+    x, y = p[0] / spacing, p[1] / spacing
+    u, v = (x * cx - y * cy) / norm + c, (x * cy + y * cx) / norm  # _square_frame undone
+    return spacing * (max(abs(u - big / 2), abs(v - big / 2)) - big / 2)
 
 
 def square_side(n: int) -> int:

@@ -10,6 +10,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
+from controllers.shapes import closed
 from sim.errors import ScenarioError
 from sim.formation import ShapeTruth
 from sim.obstacles import clearance_ok
@@ -71,24 +72,29 @@ def _line_fits(
     A line that grazes an obstacle can be formed, but a robot that ends up on the
     obstacle's side of it cannot get past there to its slot: it must cross the line,
     through its neighbours' discs, or go all the way round the obstacle.
+
+    The same holds outside a ring or a square: once closed, it is a wall to a robot outside
+    it, whose way to its slot is round the outside (the spiral's robots are never shut out).
     """
+    passage = 2 * (2 * s.robots.radius + s.avoidance.margin)
     if s.shaped:
-        return shape_fits(values, ids, pos, s)
+        return shape_fits(values, ids, pos, s, passage if closed(s.formation.shape) else 0.0)
     if not s.robots.fit_line:
         return True
-    passage = 2 * (2 * s.robots.radius + s.avoidance.margin)
     if minmax_distance(values, ids, pos) < need:
         return False
     return not line_blocked(values, ids, pos, s, room=passage)
 
 
-def shape_fits(values: np.ndarray, ids: np.ndarray, pos: np.ndarray, s: Scenario) -> bool:
+def shape_fits(
+    values: np.ndarray, ids: np.ndarray, pos: np.ndarray, s: Scenario, passage: float = 0.0
+) -> bool:
     """A shape anchored at the min and reaching toward the max has every slot inside the
-    world and clear of every obstacle, with the margin (SPEC §10)."""
+    world and clear of every obstacle, with the margin (SPEC §10), and ``passage`` more."""
     order = np.lexsort((ids, values))
-    room = s.robots.radius + s.avoidance.margin
+    room = s.robots.radius + s.avoidance.margin + passage
     ideal, inside = ShapeTruth(s.formation.shape, s.spacing).fits(pos[order], s.world.size, room)
-    return bool(inside.all()) and bool(clearance_ok(ideal, s, s.avoidance.margin).all())
+    return bool(inside.all()) and bool(clearance_ok(ideal, s, s.avoidance.margin + passage).all())
 
 
 def _random_positions(rng: np.random.Generator, s: Scenario) -> np.ndarray | None:
@@ -194,7 +200,9 @@ def make_layout(s: Scenario, rng: np.random.Generator, source: str = "scenario")
     if worst == "fit_line" and s.shaped:
         what = (
             f"the {s.formation.shape} anchored at the min and reaching toward the max never "
-            "fit inside the world clear of obstacles (formation)"
+            "fit inside the world clear of obstacles"
+            + (", with room to pass outside it" if closed(s.formation.shape) else "")
+            + " (formation)"
         )
     key = "formation" if worst == "fit_line" and s.shaped else "robots"
     raise ScenarioError(

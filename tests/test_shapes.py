@@ -10,7 +10,7 @@ import sys
 import numpy as np
 import pytest
 
-from controllers.shapes import slot_points
+from controllers.shapes import centre, outside, slot_points
 from sim import scenario as sc
 from sim.errors import ScenarioError
 from sim.formation import ShapeTruth
@@ -178,3 +178,53 @@ def test_a_ring_that_loses_its_min_forms_again_round_the_next():
     assert len(sim.removed) == 1 and len(sim.robots) == 59
     assert _best_fit_error("ring", _by_key(sim)) <= 0.5
     assert res.contacts["robot_robot"] == 0
+
+
+@pytest.mark.parametrize("shape", ("ring", "square"))
+def test_outside_is_measured_from_the_curve(shape):
+    n, sp = 60, 1.2
+    on = [outside(shape, n, sp, tuple(q)) for q in slot_points(shape, n, sp)]
+    assert max(abs(d) for d in on) < 1e-9
+    c = centre(shape, n, sp)
+    assert outside(shape, n, sp, c) < -5  # the middle is well inside
+    assert outside(shape, n, sp, (-2.0, 0.0)) > 1  # behind the min, away from the centre
+    assert outside(shape, n, sp, (c[0] * 2.5, c[1])) > 3
+
+
+def test_random_placement_leaves_a_lane_between_a_ring_and_the_walls():
+    """Once closed, a ring is a wall to a robot outside it: its way to its slot is round the
+    outside, so the ring is placed with room for a disc to pass it (seed 9 once put it 1.5
+    from the world's edge, and a robot outside waited there for good)."""
+    from sim.placement import make_layout
+
+    for seed in range(12):
+        s = sc.from_dict({"seed": seed, "robots": {"count": 60}, "formation": {"shape": "ring"}})
+        rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(3)[0])
+        lay = make_layout(s, rng, "test")
+        p = lay.positions[np.lexsort((lay.ids, lay.values))]
+        to_max = p[-1] - p[0]
+        a = math.atan2(to_max[1], to_max[0])
+        rot = np.array([[math.cos(a), math.sin(a)], [-math.sin(a), math.cos(a)]])
+        ring = p[0] + slot_points("ring", 60, 1.2) @ rot
+        w, h = s.world.size
+        edge = np.minimum.reduce([ring[:, 0], ring[:, 1], w - ring[:, 0], h - ring[:, 1]])
+        # the slot's disc and margin, and beyond them a disc and its margin, twice over
+        assert edge.min() >= 0.5 + 0.1 + 2 * (2 * 0.5 + 0.1) - 1e-9, seed
+
+
+def test_a_ring_whose_path_hangs_across_it_still_forms():
+    """Seed 3: robots inside and outside the ring became path neighbours before it closed
+    between them. Without the fold leaving the path and the branch robot tied across the
+    ring taking a parent on its own side, it is not formed after 1,500 rounds."""
+    s = sc.from_dict(
+        {
+            "seed": 3,
+            "robots": {"count": 60},
+            "formation": {"shape": "ring"},
+            "stop": {"until": "line", "max_rounds": 1000},
+        }
+    )
+    sim = Simulation(s)
+    res = sim.run()
+    assert _best_fit_error("ring", _by_key(sim)) <= 0.5
+    assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}

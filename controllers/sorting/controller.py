@@ -119,6 +119,11 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.leaving = 0  # rounds left asking my children to take my parent (0: not)
         self.detour = 0  # rounds left on my own way round, hanging from a new parent
         self._go_round: int | None = None  # the round I joined a tree that goes
+        # a path robot hanging across a shape leaves the path too (detour.py)
+        self._fold_best = math.inf  # nearest I have come to my slot lately
+        self._fold_wait = 0  # rounds without getting nearer
+        self._folded = False  # my path neighbours are within reach of each other (this round)
+        self.rejoin = False  # leaving as that fold: back as a branch robot, not on a detour
         # a formation other than the line (controllers/shapes.py): the robots in my
         # subtree, in the tree (the root's count, copied down), and the shape's heading in
         # the root's frame, which the root fixes once it knows where the max is
@@ -193,6 +198,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.round += 1
         self.aim = ZERO  # where I am heading this round, own frame, not cut to one step
         self.following = self.going_round = NONE
+        self._folded = False
         readings = self._recall(readings)
         for m in inbox:
             self.heard[m.sn] = (m, self.round)

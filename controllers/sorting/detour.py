@@ -7,6 +7,15 @@ inside). Instead it leaves the path: it asks its children to take its parent (th
 paper's deletion, asked for rather than found), and once it is a leaf it hangs from the
 nearest other robot, which can follow it, goes its own way round to its slot, and jumps
 back on the path there. A leaf's new parent cannot be below it, so no cycle can close.
+
+On a ring or a square the path can also hang across the shape like a rope: a robot that
+was outside the shape when robots inside it became its path neighbours, and the shape
+closed between them. Its edges are at full length, its way to its slot is round the
+outside, which would stretch them, and the way to its neighbours is through the shape's
+robots. It leaves the path the same way, when its two path neighbours are within reach of
+each other (it is the fold of the rope, and its child can take its parent), and comes back
+as any branch robot does: hanging from the robots of the shape, on its own side of it,
+until it is inserted at its place.
 """
 
 from __future__ import annotations
@@ -14,11 +23,13 @@ from __future__ import annotations
 import math
 
 from controllers.messages import NONE
+from controllers.shapes import closed
 
 LEAVE_AFTER = 30  # rounds the min's edge holds me back beside a wall before I leave
 LEAVE_ROUNDS = 200  # rounds my children have to take my parent before I give up
 DETOUR_ROUNDS = 2000  # longest way round on my own
 DETOUR_DONE = 3.0  # this near my slot, I jump back on the path
+FOLD_AFTER = 60  # rounds a path robot on a shape, held by a tree edge, gets no nearer its slot
 
 
 class Detour:
@@ -32,6 +43,9 @@ class Detour:
         if self.leaving > 0:
             self.leaving -= 1
             return
+        if self.shaped and closed(self.opts.shape) and self._fold_stuck():
+            self.leaving, self._fold_wait, self.rejoin = LEAVE_ROUNDS, 0, True
+            return
         pm = self._fresh(self.parent) if self.parent != NONE else None
         pinned = (
             walled
@@ -42,7 +56,27 @@ class Detour:
         )
         self._pinned = self._pinned + 1 if pinned else 0
         if self._pinned >= LEAVE_AFTER and self.detour == 0 and self._goal_est is not None:
-            self.leaving, self._pinned = LEAVE_ROUNDS, 0
+            self.leaving, self._pinned, self.rejoin = LEAVE_ROUNDS, 0, False
+
+    def _fold_stuck(self) -> bool:
+        """Whether I am the fold of a path that hangs across the shape (module docstring):
+        on the path, far from my slot, for ``FOLD_AFTER`` rounds no nearer to it, and held
+        back by a tree edge now, with my two path neighbours within reach of each other."""
+        est = self._goal_est
+        if not self.on_path or self.detour > 0 or est is None or self.key == self.gmax:
+            self._fold_best, self._fold_wait = math.inf, 0
+            return False
+        d = math.hypot(*est)
+        if d < self._fold_best - self.opts.lane_progress:
+            self._fold_best, self._fold_wait = d, 0
+        else:
+            self._fold_wait += 1
+        return (
+            self._fold_wait >= FOLD_AFTER
+            and d > DETOUR_DONE
+            and bool(self.held_by)
+            and self._folded
+        )
 
     @property
     def _detour_done(self) -> bool:

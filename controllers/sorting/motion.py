@@ -11,7 +11,7 @@ import math
 from controllers.bug import BEHIND, ray_hits_wall
 from controllers.messages import NONE
 from controllers.readings import Readings, Vec
-from controllers.shapes import centre, slot_point
+from controllers.shapes import centre, closed, outside, slot_point
 from controllers.slots import ZERO, beside_gap, slot, turn
 
 GO_HOLD = 4  # rounds a robot holds still after its tree goes (covers a bus delay of 3)
@@ -38,6 +38,13 @@ class Motion:
         ids = tuple(sn for sn in tree if sn in nb)
         self._keep_ids = kept = ids + self._cut_off(nb, tree) if self.slots else ids
         keep = tuple((*nb[sn], self.age(sn) * speed + self._give(sn)) for sn in kept)
+        if self.shaped and self.on_path:
+            a, b = nb.get(self.parent), nb.get(self.fparent)
+            self._folded = (
+                a is not None
+                and b is not None
+                and math.hypot(a[0] - b[0], a[1] - b[1]) <= self.p.safe_link
+            )
         if self.slots and self.round - self._go_round < GO_HOLD:
             # a robot that chose me as parent while my go was on its way to it is my child
             # before its message says so, over a slow bus: hold still until I hear it
@@ -319,6 +326,27 @@ class Motion:
             cx, cy = turn((sx + cx - here[0], sy + cy - here[1]), -self.theta)
             outside = -1.0 if cx * nx + cy * ny > 0 else 1.0
         return (ax, ay), (nx, ny), along, mx * nx + my * ny, outside
+
+    def _across(self, rel: Vec) -> bool:
+        """On a ring or a square: whether the straight way to ``rel`` (own frame) runs
+        through the shape's inside while I am outside it, or out of it while I am inside.
+        The robots on the shape are in the way, however near the other is by radio: a
+        robot that takes it as parent can only wait, tied across the shape."""
+        shape = self.opts.shape
+        if not closed(shape) or self.theta is None or self._shape_slot(0) is None:
+            return False
+        n, sp = self._shape_n, self.opts.spacing * self.factor
+        mx, my = self.to_min
+
+        def off(t: float) -> float:  # how far outside the shape the point t of the way is
+            wx, wy = turn((rel[0] * t, rel[1] * t), self.theta)
+            return outside(shape, n, sp, turn((wx - mx, wy - my), -self.heading))
+
+        band = sp / 2
+        me = off(0.0)
+        if me < -band:
+            return off(1.0) > band
+        return me > band and any(off(t) < -band for t in (0.25, 0.5, 0.75))
 
     @property
     def _shape_n(self) -> int:

@@ -56,7 +56,8 @@ class Operations:
                     self.switches += 1
                     switched = True
                     # a leaf that left the path goes round on its own; a jump ends that
-                    leaving = req.op == REATTACH and self.leaving > 0
+                    # (the fold of a path across a shape comes back as a branch robot)
+                    leaving = req.op == REATTACH and self.leaving > 0 and not self.rejoin
                     self.detour = DETOUR_ROUNDS if leaving else 0
                     self.leaving = 0
                 self._sight = self.opts.line_of_sight
@@ -311,7 +312,13 @@ class Operations:
         # on a shape the max is not anchored: it follows its parent like any path robot,
         # and a new parent would cut the path short
         anchored_max = self.key == self.gmax and not self.shaped
-        if self.parent == NONE or not (leaving or (anchored_max and self.parent in self._tuggers)):
+        if self.parent == NONE:
+            return None
+        # a branch robot tied to its parent across a ring or a square can only wait there:
+        # it takes a robot on its own side instead, and goes along the shape from there
+        pp = rd.neighbours.get(self.parent)
+        across = self.shaped and not self.on_path and pp is not None and self._across(pp)
+        if not (leaving or across or (anchored_max and self.parent in self._tuggers)):
             return None
         if self.children or self.round - self._accepted_at <= self.opts.jump_lock:
             return None
@@ -327,6 +334,7 @@ class Operations:
                 or m.parent == NONE
                 or (leaving and (m.key == m.gmax or m.leaving))  # the max holds still
                 or not self._in_reach(sn, rd)
+                or (across and self._across(rd.neighbours[sn]))
             ):
                 continue
             d = math.hypot(*rd.neighbours[sn])
