@@ -74,3 +74,4 @@ class Message:
     count: int = 0
     heading: float | None = None
     closing: int = 0  # rounds since the path came to hold every robot, from the root
+    strays: int = 0  # robots in my subtree (me too) farther than STRAY from their slots

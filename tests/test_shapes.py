@@ -228,3 +228,23 @@ def test_a_ring_whose_path_hangs_across_it_still_forms():
     res = sim.run()
     assert _best_fit_error("ring", _by_key(sim)) <= 0.5
     assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
+
+
+def test_a_spiral_does_not_close_before_its_robots_are_near_their_slots():
+    """Seed 3 of 120: closing 20 rounds after the path held everyone, with robots still far
+    from their loose slots, packed them into the wrong arms (26 inversions after 3,000
+    rounds). The root now waits for the convergecast of strays to reach zero first."""
+    side = round(100 * math.sqrt(120 / 60), 1)
+    s = sc.from_dict(
+        {
+            "seed": 3,
+            "world": {"size": [side, side]},
+            "robots": {"count": 120},
+            "formation": {"shape": "spiral"},
+            "stop": {"until": "line", "max_rounds": 1000},
+        }
+    )
+    sim = Simulation(s)
+    res = sim.run()
+    assert _best_fit_error("spiral", _by_key(sim)) <= 0.5
+    assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}

@@ -16,6 +16,8 @@ COUNT_SETTLE = 10  # rounds the root's subtree size stands still before it is th
 COUNT_DROP = 100  # rounds it stands still before a smaller size is the count
 CLOSE_HOLD = 20  # rounds a whole path stays loose: the last robot in makes room for itself
 CLOSE_PACE = 0.5  # of a robot's speed: how fast the outermost slot moves as a shape closes
+STRAY = 2.0  # a path robot farther than this from its slot holds a spiral's closing up
+CLOSE_PATIENCE = 200  # rounds in a row the closing waits for strays before it goes on
 
 
 class Trees:
@@ -55,6 +57,9 @@ class Trees:
         changes parent, the old and the new parent may both count it, or neither), and
         which every robot copies from its parent."""
         size = 1 + sum(msgs[c].size for c in self.children)
+        est = self._goal_est
+        stray = self.on_path and self.parent != NONE and (est is None or math.hypot(*est) > STRAY)
+        self.strays = int(stray) + sum(msgs[c].strays for c in self.children)
         if size != self.size:
             self.size, self._size_since = size, self.round
         if self.parent == NONE:
@@ -221,7 +226,16 @@ class Trees:
         if self.shaped:
             if self.parent == NONE:
                 whole = 0 < self.count <= self.length
-                closing = self.closing + 1 if whole else 0
+                # a spiral closes round the robots in it: while some are still far from
+                # their slots (the word takes a round a hop), it does not start to close,
+                # for up to ``CLOSE_PATIENCE`` rounds
+                wait = (
+                    self.strays > 0
+                    and self.closing == CLOSE_HOLD
+                    and self._close_wait < CLOSE_PATIENCE
+                )
+                self._close_wait = self._close_wait + 1 if whole and wait else 0
+                closing = (self.closing if wait else self.closing + 1) if whole else 0
             self.closing = closing
             self.factor = self.close_up(closing)
 
