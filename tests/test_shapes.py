@@ -92,21 +92,26 @@ def _best_fit_error(shape: str, p: np.ndarray) -> float:
     return best
 
 
-# seeds no rule was developed on (development watched seeds 0-3 at this size)
-@pytest.mark.parametrize(("shape", "seed"), [("ring", 7), ("square", 8), ("spiral", 9)])
-def test_thirty_robots_form_the_shape_collision_free(shape, seed):
-    side = round(100 * math.sqrt(30 / 60), 1)
+def _run(shape: str, n: int, seed: int, max_rounds: int) -> tuple[Simulation, object]:
+    """A random swarm of ``n`` at the paper's density run until its shape forms."""
+    side = round(100 * math.sqrt(n / 60), 1)
     s = sc.from_dict(
         {
             "seed": seed,
             "world": {"size": [side, side]},
-            "robots": {"count": 30},
+            "robots": {"count": n},
             "formation": {"shape": shape},
-            "stop": {"until": "line", "max_rounds": 1500},
+            "stop": {"until": "line", "max_rounds": max_rounds},
         }
     )
     sim = Simulation(s)
-    res = sim.run()
+    return sim, sim.run()
+
+
+# seeds no rule was developed on (development watched seeds 0-3 at this size)
+@pytest.mark.parametrize(("shape", "seed"), [("ring", 7), ("square", 8), ("spiral", 9)])
+def test_thirty_robots_form_the_shape_collision_free(shape, seed):
+    sim, res = _run(shape, 30, seed, 1500)
     p = _by_key(sim)
     assert _best_fit_error(shape, p) <= 0.5  # every robot within a radius of its slot
     assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
@@ -216,16 +221,7 @@ def test_a_ring_whose_path_hangs_across_it_still_forms():
     """Seed 3: robots inside and outside the ring became path neighbours before it closed
     between them. Without the fold leaving the path and the branch robot tied across the
     ring taking a parent on its own side, it is not formed after 1,500 rounds."""
-    s = sc.from_dict(
-        {
-            "seed": 3,
-            "robots": {"count": 60},
-            "formation": {"shape": "ring"},
-            "stop": {"until": "line", "max_rounds": 1000},
-        }
-    )
-    sim = Simulation(s)
-    res = sim.run()
+    sim, res = _run("ring", 60, 3, 1000)
     assert _best_fit_error("ring", _by_key(sim)) <= 0.5
     assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
 
@@ -234,17 +230,6 @@ def test_a_spiral_does_not_close_before_its_robots_are_near_their_slots():
     """Seed 3 of 120: closing 20 rounds after the path held everyone, with robots still far
     from their loose slots, packed them into the wrong arms (26 inversions after 3,000
     rounds). The root now waits for the convergecast of strays to reach zero first."""
-    side = round(100 * math.sqrt(120 / 60), 1)
-    s = sc.from_dict(
-        {
-            "seed": 3,
-            "world": {"size": [side, side]},
-            "robots": {"count": 120},
-            "formation": {"shape": "spiral"},
-            "stop": {"until": "line", "max_rounds": 1000},
-        }
-    )
-    sim = Simulation(s)
-    res = sim.run()
+    sim, res = _run("spiral", 120, 3, 1000)
     assert _best_fit_error("spiral", _by_key(sim)) <= 0.5
     assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
