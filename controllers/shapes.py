@@ -63,7 +63,7 @@ def outside(shape: str, n: int, spacing: float, p: tuple[float, float]) -> float
     """How far the point ``p`` (the shape's own frame) lies outside a closed shape's curve;
     negative inside: from the centre for a ring, along the nearer axis for a square."""
     if shape == "ring":
-        r = n * spacing / (2 * math.pi)
+        r = centre(shape, n, spacing)[0]
         return math.hypot(p[0] - r, p[1]) - r
     big, c = _square(square_side(n))
     cx, cy = big / 2 - c, big / 2

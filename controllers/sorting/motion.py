@@ -333,7 +333,9 @@ class Motion:
         The robots on the shape are in the way, however near the other is by radio: a
         robot that takes it as parent can only wait, tied across the shape."""
         shape = self.opts.shape
-        if not closed(shape) or self.theta is None or self._shape_slot(0) is None:
+        if not closed(shape) or self.theta is None or self.to_min is None:
+            return False
+        if self.heading is None or self.count == 0:
             return False
         n, sp = self._shape_n, self.opts.spacing * self.factor
         mx, my = self.to_min

@@ -55,7 +55,8 @@ class Trees:
         """Robots in the tree: a convergecast of subtree sizes, which the root takes as the
         count once its own size has stood still for ``COUNT_SETTLE`` rounds (while a robot
         changes parent, the old and the new parent may both count it, or neither), and
-        which every robot copies from its parent."""
+        which every robot copies from its parent. Alongside it, the count of strays: path
+        robots more than ``STRAY`` from their slots, which a spiral waits for."""
         size = 1 + sum(msgs[c].size for c in self.children)
         est = self._goal_est
         stray = self.on_path and self.parent != NONE and (est is None or math.hypot(*est) > STRAY)
