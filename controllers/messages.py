@@ -18,6 +18,10 @@ JUMP = 5
 # ``slots`` rule only: the max, which never moves, takes another parent when it holds its
 # parent back
 REATTACH = 6
+# the most tree neighbours a message names as holding its sender back (``Message.tug``):
+# the record is of fixed size
+TUG = 8
+
 SIBLING_OPS = (INSERT, NAV_MAX)  # new parent is a child of my parent
 ANCESTOR_OPS = (DELETE, NAV_MIN)  # new parent is my grandparent
 
@@ -61,7 +65,7 @@ class Message:
     length: int = 0  # robots on the main path, passed back from the max (0: not known)
     # ``slots`` rule: the tree neighbours whose edges held my step back last round; they come
     # my way, so that a chain can follow a robot out of a pocket instead of pinning it
-    tug: tuple[int, ...] = ()
+    tug: tuple[int, ...] = ()  # in increasing order, at most ``TUG`` (the lowest)
     follows: int = NONE  # the tugger I go round a wall to this round: it leaves me room
     # the min holds me back from behind a wall: my children take my parent, and once a
     # leaf I hang from another robot and go round on my own (slots rule, sorting/detour.py)

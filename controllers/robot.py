@@ -10,7 +10,7 @@ import numpy as np
 from controllers.avoidance import AvoidanceFilter, make_filter
 from controllers.bug import BoundaryFollower
 from controllers.connectivity import limit_step, pull_back
-from controllers.messages import NONE, Message
+from controllers.messages import NONE, TUG, Message
 from controllers.params import RobotParams
 from controllers.readings import Readings, Vec
 from controllers.sorting import Decision, SortingController
@@ -122,12 +122,15 @@ class Robot:
 
 def _holders(wanted: Vec, got: Vec, d: Decision, p: RobotParams) -> tuple[int, ...]:
     """The tree neighbours whose edge alone cuts my step to less than half: all of them,
-    since a robot held by two edges gets nowhere if only one comes its way."""
+    since a robot held by two edges gets nowhere if only one comes its way (up to ``TUG``
+    of them, the lowest serial numbers, in a message of fixed size)."""
     w = math.hypot(*wanted)
     if w < 0.05 or math.hypot(*got) > 0.5 * w:
         return ()
     return tuple(
-        sn
-        for sn, q in zip(d.keep_ids, d.keep, strict=True)
-        if math.hypot(*limit_step(wanted, (q,), p.safe_link, p.hardware.speed)) < 0.5 * w
+        sorted(
+            sn
+            for sn, q in zip(d.keep_ids, d.keep, strict=True)
+            if math.hypot(*limit_step(wanted, (q,), p.safe_link, p.hardware.speed)) < 0.5 * w
+        )[:TUG]
     )

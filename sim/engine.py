@@ -39,9 +39,10 @@ class EngineError(ValueError):
     """The array engine was asked for a rule or avoidance it does not run."""
 
 
-def supports(rule: str, avoidance: str) -> bool:
-    """Whether the array engine runs this rule and avoidance method."""
-    return rule == "paper" and avoidance in ("none", "fgm")
+def supports(rule: str, avoidance: str, shaped: bool = False) -> bool:
+    """Whether the array engine runs this rule and avoidance method: the paper's rule, or
+    the slots rule on the line (the shapes run on objects)."""
+    return rule in ("paper", "slots") and avoidance in ("none", "fgm") and not shaped
 
 
 class ArrayEngine:
@@ -202,6 +203,12 @@ class ArrayEngine:
             seen_at,
         )
         return steps, waited
+
+    def column(self, name: str) -> np.ndarray:
+        """One field of every robot's state, rows in the order of ``ids`` (robots added
+        since the last round included)."""
+        self._flush()
+        return self.state[name]
 
     @property
     def nbytes(self) -> int:

@@ -108,11 +108,12 @@ class Simulation:
             av.method, av.alpha, av.beta, av.fov_deg, av.margin, orca
         )
         self._segments = obstacles.segments(s)
-        arrays = supports(s.sorting.rule, av.method) and not s.shaped
+        arrays = supports(s.sorting.rule, av.method, s.shaped)
         if engine == "arrays" and not arrays:
             raise EngineError(
-                f"the array engine runs the paper rule with avoidance none or fgm on the line, "
-                f"not rule {s.sorting.rule!r} with {av.method!r} on a {s.formation.shape}"
+                f"the array engine runs the paper and slots rules with avoidance none or fgm "
+                f"on the line, not rule {s.sorting.rule!r} with {av.method!r} on a "
+                f"{s.formation.shape}"
             )
         self.engine: ArrayEngine | None = None
         if arrays and engine != "objects":
@@ -207,12 +208,12 @@ class Simulation:
     def parents(self) -> dict[int, int]:
         if self.engine is not None:
             e = self.engine
-            return dict(zip(e.ids, e.state["parent"].tolist(), strict=True))
+            return dict(zip(e.ids, e.column("parent").tolist(), strict=True))
         return {rid: rb.brain.parent for rid, rb in self.robots.items()}
 
     def _switches(self) -> int:
         if self.engine is not None:
-            return int(self.engine.state["switches"].sum())
+            return int(self.engine.column("switches").sum())
         return sum(rb.brain.switches for rb in self.robots.values())  # type: ignore[union-attr]
 
     def positions_by_id(self) -> dict[int, np.ndarray]:

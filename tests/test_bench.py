@@ -21,7 +21,7 @@ def test_bench_rows_have_the_spec_fields(tmp_path):
         (20, "orca"),
         (50, "physics-only"),
     ]
-    assert [r["engine"] for r in rows[:2]] == ["objects", "objects"]
+    assert [r["engine"] for r in rows[:2]] == ["arrays", "objects"]  # ORCA runs on objects
     for r in rows:
         assert set(r) >= FIELDS and r["rounds"] == 2 and r["us_per_robot_round"] > 0
 

@@ -4,7 +4,8 @@ Both run the same scenario side by side; after every round each robot's broadcas
 parent, its requests and acceptances, its tree flags, its seq and epoch) must be the same
 message, and every robot's true position the same float, so every commanded step was
 the same. 200 rounds of paper-15/30/60 over seeds 0-4, and the faults, obstacles and
-options the paper's rule runs with.
+options each rule runs with: the paper's, and the default ``slots`` rule on the line
+(its lanes, tugs, jumps, boundary following and the detour off the path).
 """
 
 from __future__ import annotations
@@ -21,8 +22,8 @@ from sim.loop import Simulation
 ROUNDS = 200
 
 
-def _pair(path: str, seed: int, **over) -> tuple[Simulation, Simulation]:
-    s = sc.load(path).with_overrides(seed=seed, **{"sorting.rule": "paper"}, **over)
+def _pair(path: str, seed: int, rule: str = "paper", **over) -> tuple[Simulation, Simulation]:
+    s = sc.load(path).with_overrides(seed=seed, **{"sorting.rule": rule}, **over)
     return Simulation(s, engine="objects"), Simulation(s, engine="arrays")
 
 
@@ -100,9 +101,73 @@ def test_whole_runs_write_the_same_result_file(tmp_path, capsys):
     assert files["arrays"]["converged"]
 
 
-def test_asking_the_arrays_for_a_rule_they_do_not_run_is_bad_input(capsys):
+@pytest.mark.parametrize("n", [15, 30, 60])
+@pytest.mark.parametrize("seed", range(5))
+def test_slots_rule_agrees_for_200_rounds(n, seed):
+    objects, arrays = _pair(f"scenarios/paper-{n}.yaml", seed, "slots")
+    assert arrays.engine is not None and objects.engine is None
+    _agree(objects, arrays)
+
+
+@pytest.mark.parametrize(
+    "path, rounds",
+    [
+        ("scenarios/faults/remove-min.yaml", 250),
+        ("scenarios/faults/add-min.yaml", 250),
+        ("scenarios/faults/lossy.yaml", 250),
+        ("scenarios/faults/noise-0.02.yaml", 250),
+        ("scenarios/paper-45-sight.yaml", 250),
+        # walls: the boundary follower, tugs round a wall, and the min's neighbour that
+        # leaves the path to get round the U (detour.py)
+        ("scenarios/obstacle-u-trap-next-to-min.yaml", 600),
+        ("scenarios/corridor-50-narrow.yaml", 400),  # lanes beside a crowded line
+    ],
+)
+def test_slots_rule_with_faults_options_and_walls_agrees(path, rounds):
+    _agree(*_pair(path, 1, "slots"), rounds=rounds)
+
+
+def test_slots_rule_writes_the_same_result_file(tmp_path, capsys):
     from sim.cli import main
 
-    assert main(["run", "scenarios/paper-15.yaml", "--engine", "arrays", "--rule", "slots"]) == 2
+    files = {}
+    for engine in ("objects", "arrays"):
+        out = tmp_path / f"{engine}.json"
+        args = ["run", "scenarios/paper-30.yaml", "--seed", "2"]
+        assert main([*args, "--engine", engine, "--out", str(out)]) in (0, 1)
+        files[engine] = json.loads(out.read_text())
+        files[engine].pop("wall_time_s")
+    assert files["objects"] == files["arrays"]
+    assert files["arrays"]["line"]["formed"]
+
+
+def test_asking_the_arrays_for_a_shape_is_bad_input(capsys):
+    from sim.cli import main
+
+    assert main(["run", "scenarios/shapes/ring-120.yaml", "--engine", "arrays"]) == 2
     err = capsys.readouterr().err.strip()
-    assert err.count("\n") == 0 and "--engine" in err and "paper-15.yaml" in err
+    assert err.count("\n") == 0 and "--engine" in err and "ring-120.yaml" in err
+
+
+def test_a_round_on_every_core_is_the_round_on_one():
+    # in a process of its own with two threads (test workers run kernels on one core)
+    import os
+    import subprocess
+    import sys
+
+    code = """
+import numpy as np
+from sim import scenario as sc
+from sim.loop import Simulation
+s = sc.load("scenarios/paper-60.yaml").with_overrides(seed=1)
+out = []
+for wide in (True, False):
+    sim = Simulation(s, engine="arrays")
+    sim.engine.wide = wide
+    for _ in range(120):
+        sim.step()
+    out.append(sim.world.positions())
+assert np.array_equal(out[0], out[1]), "wide and narrow rounds differ"
+"""
+    env = {**os.environ, "NUMBA_NUM_THREADS": "2"}
+    subprocess.run([sys.executable, "-c", code], check=True, env=env, timeout=300)

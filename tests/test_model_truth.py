@@ -14,6 +14,8 @@ from sim.loop import Simulation, run
 
 
 def _capture_readings(monkeypatch) -> list:
+    """Every robot's readings, as the object controllers get them (the array engine gets
+    the same sensing as arrays, ``tests/test_engine_agreement.py``): run on objects."""
     seen: list = []
     original = Robot.step
 
@@ -36,7 +38,7 @@ def test_no_reading_reaches_beyond_its_sensor(monkeypatch):
         }
     )
     seen = _capture_readings(monkeypatch)
-    Simulation(s).run(max_rounds=40)
+    Simulation(s, engine="objects").run(max_rounds=40)
     reach, comm = s.robots.sense_range, s.robots.comm_range
     walls = 0
     for rd in seen:
@@ -77,15 +79,15 @@ def test_a_swarm_moved_elsewhere_behaves_the_same():
 def test_a_robot_knows_only_the_neighbours_it_heard(monkeypatch):
     base = sc.load("scenarios/paper-15.yaml")
     seen = _capture_readings(monkeypatch)
-    r = run(base.with_overrides(**{"bus.drop": 1.0}), max_rounds=30)
+    r = Simulation(base.with_overrides(**{"bus.drop": 1.0}), engine="objects").run(max_rounds=30)
     assert all(not rd.neighbours for rd in seen) and r.messages["delivered"] == 0
     assert r.travel["total"] == 0.0  # nothing heard: no election ends, nobody moves
 
     seen.clear()
-    sim = Simulation(base.with_overrides(**{"bus.drop": 0.5}))
+    sim = Simulation(base.with_overrides(**{"bus.drop": 0.5}), engine="objects")
     sim.run(max_rounds=20)
     heard = np.mean([len(rd.neighbours) for rd in seen[len(seen) // 2 :]])
-    sim0 = Simulation(base)
+    sim0 = Simulation(base, engine="objects")
     seen.clear()
     sim0.run(max_rounds=20)
     full = np.mean([len(rd.neighbours) for rd in seen[len(seen) // 2 :]])

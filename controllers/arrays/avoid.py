@@ -241,3 +241,32 @@ def pull_back(keep: np.ndarray, max_dist: float, speed: float):
     if d + slack <= max_dist or d < 1e-9:
         return False, 0.0, 0.0
     return True, qx / d * speed, qy / d * speed
+
+
+@njit(cache=True)
+def straight(sx: float, sy: float, obs: np.ndarray):
+    """``FollowTheGap.straight``: the straight step cut to its safe part, or the part of it
+    that slides along the neighbour in the way; (step x, step y, waited)."""
+    length = hypot(sx, sy)
+    if length < _EPS:
+        return 0.0, 0.0, False
+    safe = max_safe_length(math.atan2(sy, sx), length, obs)
+    if safe > 1e-3:
+        return sx * safe / length, sy * safe / length, False
+    best, at = math.inf, -1
+    for i in range(len(obs)):
+        if obs[i, 0] * sx + obs[i, 1] * sy > 0:
+            v = hypot(obs[i, 0], obs[i, 1]) - obs[i, 2]
+            if at < 0 or v < best:
+                best, at = v, i
+    if at >= 0:
+        d = hypot(obs[at, 0], obs[at, 1])
+        ux, uy = obs[at, 0] / d, obs[at, 1] / d
+        toward = sx * ux + sy * uy
+        tx, ty = sx - toward * ux, sy - toward * uy
+        tl = hypot(tx, ty)
+        if tl > 1e-6:
+            safe = max_safe_length(math.atan2(ty, tx), tl, obs)
+            if safe > 1e-3:
+                return tx * safe / tl, ty * safe / tl, False
+    return 0.0, 0.0, True

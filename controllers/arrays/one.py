@@ -15,6 +15,7 @@ from controllers.arrays.records import (
     MESSAGE,
     SEEN,
     STATE,
+    TUG,
     new_state,
     params_record,
     read_field,
@@ -26,6 +27,18 @@ from controllers.readings import Readings
 from controllers.robot import Command
 from controllers.sorting.controller import Decision
 
+# optional fields of a ``Message``: the record's flag, and its value fields
+OPTIONAL = {
+    "succ_key": ("succ", ("succ_v", "succ_s")),
+    "theta": ("has_theta", ("theta",)),
+    "probe_at": ("has_probe", ("probe_x", "probe_y")),
+    "to_min": ("has_min", ("min_x", "min_y")),
+    "to_max": ("has_max", ("max_x", "max_y")),
+    "heading": ("has_heading", ("heading",)),
+}
+_KEYED = ("key_v", "root_v", "root_s", "sub_v", "sub_s", "gmax_v", "gmax_s")
+_RECORD_ONLY = {f for flag, fields in OPTIONAL.values() for f in (flag, *fields)} | {"ntug"}
+
 
 def to_record(m: Message) -> np.void:
     r = np.zeros(1, MESSAGE)[0]
@@ -34,8 +47,19 @@ def to_record(m: Message) -> np.void:
     r["sub_v"], r["sub_s"] = m.sub_max
     r["gmax_v"], r["gmax_s"] = m.gmax
     for name in MESSAGE.names:
-        if hasattr(m, name) and name not in ("sn",):
-            r[name] = getattr(m, name)
+        if name in _RECORD_ONLY or name in ("sn", "tug") or not hasattr(m, name):
+            continue
+        r[name] = getattr(m, name)
+    for name, (flag, fields) in OPTIONAL.items():
+        v = getattr(m, name)
+        r[flag] = v is not None
+        if v is not None:
+            for f, x in zip(fields, (v,) if len(fields) == 1 else v, strict=True):
+                r[f] = x
+    if len(m.tug) > TUG:
+        raise ValueError(f"a message names {len(m.tug)} tuggers; a record holds {TUG}")
+    r["ntug"] = len(m.tug)
+    r["tug"][: len(m.tug)] = m.tug
     return r
 
 
@@ -44,8 +68,17 @@ def to_message(r: np.void) -> Message:
     plain = {
         name: r[name].item()
         for name in MESSAGE.names
-        if name not in ("key_v", "root_v", "root_s", "sub_v", "sub_s", "gmax_v", "gmax_s")
+        if name not in _KEYED and name not in _RECORD_ONLY and name != "tug"
     }
+    for name, (flag, fields) in OPTIONAL.items():
+        if not r[flag]:
+            plain[name] = None
+        elif len(fields) == 1:
+            plain[name] = float(r[fields[0]])
+        else:
+            a, b = (r[f].item() for f in fields)
+            plain[name] = (float(a), int(b)) if name == "succ_key" else (a, b)
+    plain["tug"] = tuple(int(x) for x in r["tug"][: int(r["ntug"])])
     return Message(
         key=(float(r["key_v"]), sn),
         root=(float(r["root_v"]), int(r["root_s"])),
@@ -94,7 +127,7 @@ class OneRobot:
 
     def _record_now(self) -> np.void:
         out = np.zeros(1, MESSAGE)
-        broadcast(self.row[0], out[0])
+        broadcast(self.row[0], self.P[0], out[0])
         return out[0]
 
     def _message(self) -> Message:
@@ -122,12 +155,13 @@ class OneRobot:
 
     def step(self, inbox: list[Message], readings: Readings) -> Decision:
         """The sort alone (``SortingController.step``)."""
-        box, nb_sn, nb_xy, _, _ = self._inputs(inbox, readings)
-        gx, gy, keep = sort_round(
+        box, nb_sn, nb_xy, _, walls = self._inputs(inbox, readings)
+        gx, gy, keep, kept = sort_round(
             self.row[0], self.heard, self.heard_t, self.seen, self.P[0], box, nb_sn, nb_xy,
-            self.draws,
+            walls, self.draws,
         )  # fmt: skip
-        return Decision((gx, gy), tuple(tuple(float(v) for v in q) for q in keep))
+        keep_t = tuple(tuple(float(v) for v in q) for q in keep)
+        return Decision((gx, gy), keep_t, tuple(int(sn) for sn in kept))
 
     def command(self, inbox: list[Message], readings: Readings) -> Command:
         """The whole robot: sort, avoidance, link guard (``Robot.step``)."""

@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from controllers.messages import NONE
+from controllers.messages import NONE, TUG
 from controllers.params import RobotParams
 
-# the broadcast record, the paper rule's part of ``controllers.messages.Message``
+# the broadcast record, ``controllers.messages.Message``: an optional field is a ``has_*``
+# flag beside its value, a vector two fields
 MESSAGE = np.dtype(
     [
         ("sn", np.int32),
@@ -40,11 +41,51 @@ MESSAGE = np.dtype(
         ("seq", np.int32),
         ("stale", np.bool_),
         ("need", np.float64),
+        # slots rule
+        ("succ", np.bool_),
+        ("succ_v", np.float64),
+        ("succ_s", np.int32),
+        ("has_theta", np.bool_),
+        ("theta", np.float64),
+        ("probe_to", np.int32),
+        ("has_probe", np.bool_),
+        ("probe_x", np.float64),
+        ("probe_y", np.float64),
+        ("has_min", np.bool_),
+        ("min_x", np.float64),
+        ("min_y", np.float64),
+        ("has_max", np.bool_),
+        ("max_x", np.float64),
+        ("max_y", np.float64),
+        ("length", np.int32),
+        ("ntug", np.int32),
+        ("tug", np.int32, (TUG,)),
+        ("follows", np.int32),
+        ("leaving", np.bool_),
+        # shapes
+        ("size", np.int32),
+        ("count", np.int32),
+        ("has_heading", np.bool_),
+        ("heading", np.float64),
+        ("closing", np.int32),
+        ("strays", np.int32),
     ]
 )
 
 # where a comm neighbour was when last heard, moved with my own steps since (``_seen``)
-SEEN = np.dtype([("sn", np.int32), ("x", np.float64), ("y", np.float64), ("t", np.int32)])
+# and, for the slots rule's alignment, where it was in last round's readings (``_last_nb``;
+# ``lr``: that round, -1 if it was not among them)
+SEEN = np.dtype(
+    [
+        ("sn", np.int32),
+        ("x", np.float64),
+        ("y", np.float64),
+        ("t", np.int32),
+        ("lx", np.float64),
+        ("ly", np.float64),
+        ("lr", np.int32),
+    ]
+)
 
 # one robot's own memory, apart from its heard and seen tables
 STATE = np.dtype(
@@ -101,6 +142,63 @@ STATE = np.dtype(
         ("escaping", np.int64),
         # the robot's own random draws (handshake back-off), taken in order
         ("draw", np.int64),
+        # slots rule: the frame, and what the path told me (``controllers/sorting``)
+        ("has_theta", np.bool_),
+        ("theta", np.float64),
+        ("troot_v", np.float64),  # the root theta refers to
+        ("troot_s", np.int64),
+        ("tsum_c", np.float64),
+        ("tsum_s", np.float64),
+        ("probe_to", np.int64),
+        ("has_probe", np.bool_),
+        ("probe_x", np.float64),
+        ("probe_y", np.float64),
+        ("succ", np.bool_),
+        ("succ_v", np.float64),
+        ("succ_s", np.int64),
+        ("has_min", np.bool_),
+        ("min_x", np.float64),
+        ("min_y", np.float64),
+        ("has_max", np.bool_),
+        ("max_x", np.float64),
+        ("max_y", np.float64),
+        ("length", np.int64),
+        ("has_children", np.bool_),  # at the last convergecast
+        # my slot, filtered, and the lane beside the line
+        ("has_est", np.bool_),
+        ("est_x", np.float64),
+        ("est_y", np.float64),
+        ("lane_best", np.float64),
+        ("lane_wait", np.int64),
+        ("lane_from", np.float64),
+        ("lane_not", np.float64),
+        ("lane_rounds", np.int64),
+        ("lane_side", np.float64),
+        ("off_path", np.int64),
+        # tugs: who held me back last round, whom I follow
+        ("nheld", np.int64),
+        ("held", np.int64, (TUG,)),
+        ("tug_sn", np.int64),
+        ("tug_until", np.int64),
+        ("following", np.int64),
+        ("going_round", np.int64),
+        ("aim_x", np.float64),
+        ("aim_y", np.float64),
+        # leaving the path (``detour.py``)
+        ("pinned", np.int64),
+        ("leaving", np.int64),
+        ("detour", np.int64),
+        ("rejoin", np.bool_),
+        # the boundary follower (``controllers/bug.py``), and the aim it was started for
+        ("f_active", np.bool_),
+        ("f_side", np.float64),
+        ("f_hit", np.float64),
+        ("f_best", np.float64),
+        ("f_waited", np.int64),
+        ("f_rounds", np.int64),
+        ("f_taut", np.int64),
+        ("f_turns", np.int64),
+        ("f_following", np.int64),
     ]
 )
 
@@ -124,6 +222,18 @@ PARAMS = np.dtype(
         ("sight_patience", np.int64),
         ("goal_pairs", np.int64),
         ("fresh_rounds", np.int64),
+        # the slots rule
+        ("slots", np.bool_),
+        ("still", np.float64),
+        ("goal_jump", np.float64),
+        ("goal_smoothing", np.float64),
+        ("jump_lock", np.int64),
+        ("lane", np.float64),
+        ("lane_patience", np.int64),
+        ("lane_progress", np.float64),
+        ("lane_rounds", np.int64),
+        ("seek", np.float64),
+        ("deadband", np.float64),
         # avoidance: 0 none, 1 follow-the-gap
         ("fgm", np.bool_),
         ("alpha", np.float64),
@@ -159,6 +269,17 @@ def params_record(
         "sight_patience": so.sight_patience,
         "goal_pairs": so.goal_pairs,
         "fresh_rounds": so.fresh_rounds,
+        "slots": so.rule == "slots",
+        "still": so.still,
+        "goal_jump": so.goal_jump,
+        "goal_smoothing": so.goal_smoothing,
+        "jump_lock": so.jump_lock,
+        "lane": so.lane,
+        "lane_patience": so.lane_patience,
+        "lane_progress": so.lane_progress,
+        "lane_rounds": so.lane_rounds,
+        "seek": so.seek,
+        "deadband": so.deadband,
         "fgm": method == "fgm",
         "alpha": alpha,
         "beta": beta,
@@ -180,10 +301,23 @@ def new_state(sn: int, value: float, params: RobotParams) -> np.ndarray:
     r["fparent"], r["approach"], r["req_target"], r["acc_child"] = NONE, NONE, NONE, NONE
     r["go_round"], r["accepted_at"] = -1, -100
     r["sight"] = params.sorting.line_of_sight
+    r["troot_v"], r["troot_s"] = v, sn
+    r["probe_to"], r["tug_sn"], r["following"], r["going_round"] = NONE, NONE, NONE, NONE
+    r["lane_best"] = r["lane_from"] = np.inf
+    r["f_side"], r["f_hit"], r["f_best"], r["f_following"] = 1.0, np.inf, np.inf, NONE
     return row
 
 
 KEYS = {"root": "root", "sub_max": "sub", "gmax": "gmax"}  # key-valued fields: *_v, *_s
+# the slots rule's optional fields, under the object controller's names: (flag, fields)
+OPTIONAL = {
+    "theta": ("has_theta", ("theta",)),
+    "to_min": ("has_min", ("min_x", "min_y")),
+    "to_max": ("has_max", ("max_x", "max_y")),
+    "probe_at": ("has_probe", ("probe_x", "probe_y")),
+    "succ_key": ("succ", ("succ_v", "succ_s")),
+    "_goal_est": ("has_est", ("est_x", "est_y")),
+}
 
 
 def read_field(row: np.void, name: str):
@@ -196,6 +330,14 @@ def read_field(row: np.void, name: str):
         return (float(row["key_v"]), int(row["sn"]))
     if name == "request":
         return (int(row["req_target"]), int(row["req_op"])) if row["req"] else None
+    if name in OPTIONAL:
+        flag, fields = OPTIONAL[name]
+        if not row[flag]:
+            return None
+        values = tuple(row[f].item() for f in fields)
+        return values[0] if len(values) == 1 else values
+    if name == "held_by":
+        return tuple(int(x) for x in row["held"][: int(row["nheld"])])
     if name in STATE.names:
         return row[name].item()
     raise AttributeError(name)

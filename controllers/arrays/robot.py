@@ -1,5 +1,6 @@
-"""One robot's round on its own rows (``controllers/robot.py`` with the paper's rule), and
-the loop that gives each robot its rows.
+"""One robot's round on its own rows (``controllers/robot.py``, the paper's rule or the
+``slots`` rule on the line with no boundary in sight), and the loop that gives each robot
+its rows.
 
 ``robot_round`` is called with the robot's state record, its memory tables, the messages
 delivered to it and its own readings; it writes its broadcast into ``out`` and returns
@@ -9,26 +10,33 @@ another's row.
 
 from __future__ import annotations
 
+import types
+
 import numpy as np
 from numba import njit, prange
 
-from controllers.arrays.avoid import follow_the_gap, limit_step, obstacles, pull_back
+from controllers.arrays import bug, slots
+from controllers.arrays.avoid import follow_the_gap, limit_step, obstacles, pull_back, straight
+from controllers.arrays.motion import beside_parent, toward, tree_ids, wide_goal
 from controllers.arrays.pymath import hypot
+from controllers.arrays.records import TUG
 from controllers.arrays.sort import (
     NONE,
     elect,
     feedback,
     find,
+    fresh,
     freshness,
     handshake,
-    my_child,
-    my_root,
     restart,
     seen_at,
 )
 
 STUCK_ROUNDS = 3
 ESCAPE_ROUNDS = 5
+CREEP = 6.0
+LEAVE_AFTER = 30  # ``controllers/sorting/detour.py``
+LEAVE_ROUNDS = 200
 
 
 # ----------------------------------------------------------------- memory
@@ -43,6 +51,7 @@ def _recall(me, S, P, nb_sn, nb_xy, at) -> None:
             j = me.nseen
             me.nseen += 1
             S[j].sn = nb_sn[k]
+            S[j].lr = -1
         S[j].x, S[j].y, S[j].t = nb_xy[k, 0], nb_xy[k, 1], now
     horizon = now - P.neighbour_memory
     kept = 0
@@ -77,112 +86,33 @@ def _hear(me, H, ht, P, inbox, at) -> None:
 
 # ----------------------------------------------------------------- motion
 @njit(cache=True)
-def _toward(me, S, P, sn: int):
-    j = seen_at(me, S, sn)
-    if j < 0:
-        return 0.0, 0.0
-    x, y = S[j].x, S[j].y
-    d = hypot(x, y)
-    return (x / d * P.speed, y / d * P.speed) if d > 1e-9 else (0.0, 0.0)
-
-
-@njit(cache=True)
 def _keep(me, H, S, P, mep: int):
     """The tree neighbours my step must stay in range of: rows x, y, slack."""
     ids = np.empty(me.nheard + 3, np.int64)
-    n = 0
-    cand = np.empty(me.nheard + 3, np.int64)
-    c = 0
-    cand[c] = me.parent
-    c += 1
-    for i in range(me.nheard):
-        if my_child(me, H[i], mep):
-            cand[c] = H[i].sn
-            c += 1
-    cand[c] = me.req_target if me.req else NONE
-    cand[c + 1] = me.acc_child if me.acc else NONE
-    c += 2
-    for k in range(c):
-        sn = cand[k]
-        if sn == NONE or seen_at(me, S, sn) < 0:
-            continue
-        dup = False
-        for q in range(n):
-            if ids[q] == sn:
-                dup = True
-        if not dup:
-            ids[n] = sn
-            n += 1
+    n = tree_ids(me, H, S, mep, ids)
     keep = np.empty((n, 3))
     for q in range(n):
         j = seen_at(me, S, ids[q])
         keep[q, 0], keep[q, 1] = S[j].x, S[j].y
         keep[q, 2] = (me.round - S[j].t) * P.speed + 0.0
-    return keep
-
-
-@njit(cache=True)
-def _wide_goal(me, H, ht, S, P, gx: float, gy: float):
-    sx, sy, n = gx, gy, 1
-    for k in range(2, P.goal_pairs + 1):
-        ja = jb = -1
-        for i in range(me.nheard):
-            m = H[i]
-            if ht[i] < me.round - 2 or not (m.on_path and m.go) or m.epoch != me.epoch:
-                continue
-            if not my_root(me, m):
-                continue
-            j = seen_at(me, S, m.sn)
-            if j < 0:
-                continue
-            if m.dist == me.dist - k:
-                ja = j
-            if m.dist == me.dist + k:
-                jb = j
-        if ja < 0 or jb < 0:
-            break
-        sx += (S[ja].x + S[jb].x) / 2
-        sy += (S[ja].y + S[jb].y) / 2
-        n += 1
-    return sx / n, sy / n
-
-
-@njit(cache=True)
-def _beside_parent(me, H, S, P, px: float, py: float):
-    pm = H[find(H, me.nheard, me.parent)]
-    if pm.on_path:
-        ja, jb = seen_at(me, S, pm.parent), seen_at(me, S, pm.fparent)
-        if ja >= 0 and jb >= 0:
-            lx, ly = S[jb].x - S[ja].x, S[jb].y - S[ja].y
-            norm = hypot(lx, ly)
-            if norm > 1e-9:
-                nx, ny = -ly / norm, lx / norm
-                if nx * -px + ny * -py < 0:
-                    nx, ny = -nx, -ny
-                off = P.beside
-                return px + nx * off, py + ny * off
-    d = hypot(px, py)
-    stop = 2 * P.radius + P.clearance + P.standoff_extra
-    if d <= stop:
-        return 0.0, 0.0
-    return px / d * (d - stop), py / d * (d - stop)
+    return keep, ids[:n].copy()
 
 
 @njit(cache=True)
 def _motion(me, H, ht, S, P, mep: int):
-    """``_motion`` under the paper's rule: (goal x, goal y, keep)."""
-    keep = _keep(me, H, S, P, mep)
+    """``_motion`` under the paper's rule: (goal x, goal y, keep, keep ids)."""
+    keep, kept = _keep(me, H, S, P, mep)
     if me.go and (me.parent == NONE or (me.key_v == me.gmax_v and me.sn == me.gmax_s)):
-        return 0.0, 0.0, keep  # the min and the max hold still
+        return 0.0, 0.0, keep, kept  # the min and the max hold still
     jp = seen_at(me, S, me.parent)
     if jp < 0:
         me.need = 0.0
-        return 0.0, 0.0, keep
+        return 0.0, 0.0, keep, kept
     px, py = S[jp].x, S[jp].y
     own, gx, gy = True, 0.0, 0.0
     jt = seen_at(me, S, me.approach) if me.approach != NONE else -1
     if jt >= 0:
-        gx, gy = _toward(me, S, P, me.approach)
+        gx, gy = toward(me, S, P, me.approach)
     elif me.on_path:
         jf = seen_at(me, S, me.fparent)
         if jf < 0:
@@ -190,26 +120,28 @@ def _motion(me, H, ht, S, P, mep: int):
         else:
             gx, gy = (px + S[jf].x) / 2, (py + S[jf].y) / 2
             if P.goal_pairs > 1:
-                gx, gy = _wide_goal(me, H, ht, S, P, gx, gy)
+                gx, gy = wide_goal(me, H, ht, S, P, gx, gy)
     else:
-        gx, gy = _beside_parent(me, H, S, P, px, py)
+        gx, gy = beside_parent(me, H, S, P, px, py)
     if jt >= 0:
         me.need = hypot(S[jt].x, S[jt].y)
     else:
         me.need = hypot(gx, gy) if own else 0.0
     if not own:
-        return 0.0, 0.0, keep
+        return 0.0, 0.0, keep, kept
     n = hypot(gx, gy)
     if n > P.speed:
         gx, gy = gx / n * P.speed, gy / n * P.speed
-    return gx, gy, keep
+    return gx, gy, keep, kept
 
 
 # ------------------------------------------------------------------ round
 @njit(cache=True)
-def _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws, heard_at, seen_at_):
-    """``SortingController.step``: (goal x, goal y, keep)."""
+def _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws, heard_at, seen_at_):
+    """``SortingController.step``: (goal x, goal y, keep, keep ids)."""
     me.round += 1
+    me.aim_x = me.aim_y = 0.0
+    me.following = me.going_round = NONE
     _recall(me, S, P, nb_sn, nb_xy, seen_at_)
     _hear(me, H, ht, P, inbox, heard_at)
     newest = me.epoch
@@ -224,6 +156,8 @@ def _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws, heard_at, seen_at_):
         if H[i].epoch == mep:
             count += 1
     me.lagging = count < me.nheard
+    if P.slots:
+        slots.align(me, H, ht, S, P, mep)
     if not me.go:
         elect(me, H, ht, S, P, mep)
     if me.go:
@@ -234,18 +168,21 @@ def _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws, heard_at, seen_at_):
     if me.go:
         handshake(me, H, ht, S, P, mep, draws)
         feedback(me, H, mep)
+        if P.slots:
+            slots.chain(me, H, ht, S, P)
+            return slots.motion(me, H, ht, S, P, mep, walls)
         return _motion(me, H, ht, S, P, mep)
-    gx, gy = _toward(me, S, P, me.approach)
-    return gx, gy, np.empty((0, 3))
+    gx, gy = toward(me, S, P, me.approach)
+    return gx, gy, np.empty((0, 3)), np.empty(0, np.int64)
 
 
 @njit(cache=True)
-def sort_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws):
+def sort_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws):
     """The sort alone, for a robot driven by hand (``controllers/arrays/one.py``)."""
     heard_at = np.empty(len(inbox), np.int64)
     seen_at_ = np.empty(len(nb_sn), np.int64)
     locate(me, H, S, inbox, nb_sn, heard_at, seen_at_)
-    return _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws, heard_at, seen_at_)
+    return _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws, heard_at, seen_at_)
 
 
 @njit(cache=True)
@@ -262,14 +199,42 @@ def robot_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, discs, walls, draws, out, 
     """Sort, avoid, keep the tree edges (``Robot.step``); (step x, step y, waited).
     ``heard_at`` / ``seen_at_``: where each sender and neighbour already is in my tables
     (``locate``)."""
-    gx, gy, keep = _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, draws, heard_at, seen_at_)
+    gx, gy, keep, kept = _sort(
+        me, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws, heard_at, seen_at_
+    )
+    if P.slots:
+        if me.following != me.f_following:
+            # a new aim: the side I follow a wall by was chosen for the old one
+            me.f_following = me.following
+            bug.reset(me)
+        if len(walls) > 0:
+            found, bx, by = bug.follow(
+                me, me.aim_x, me.aim_y, walls, P,
+                me.following != NONE,
+                me.nheld > 0 and slots.followed(me, H, ht, kept),
+                me.nheld > 0,
+                me.detour > 0,
+            )  # fmt: skip
+            if found:
+                gx, gy = bx, by
+        else:
+            me.f_active = False
     obs = obstacles(discs, walls, P.radius, P.sense_range, P.margin)
     escape = False
     if me.escaping > 0 and P.fgm:
         me.escaping -= 1
         escape = True
     fx, fy, waited = _avoid(gx, gy, obs, P, escape)
+    to_aim = hypot(me.aim_x, me.aim_y)
+    creeping = False
+    if P.slots and P.fgm and not me.f_active and to_aim < CREEP * P.radius:
+        # within a few radii of its aim, a robot takes the free part of the way
+        cx, cy, cw = straight(gx, gy, obs)
+        if hypot(cx, cy) >= 1e-3:
+            fx, fy, waited, creeping = cx, cy, cw, True
     sx, sy = limit_step(fx, fy, keep, P.safe_link, P.speed)
+    if P.slots:
+        _holders(me, fx, fy, sx, sy, keep, kept, P)
     anchored = me.go and (me.parent == NONE or (me.key_v == me.gmax_v and me.sn == me.gmax_s))
     if sx == 0.0 and sy == 0.0 and not anchored:
         found, bx, by = pull_back(keep, P.safe_link, P.speed)
@@ -278,21 +243,81 @@ def robot_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, discs, walls, draws, out, 
             sx, sy = limit_step(fx, fy, keep, P.safe_link, P.speed)
     want = hypot(gx, gy)
     got = hypot(sx, sy)
-    if want > 0.05 and got < 0.1 * want:
+    near = P.slots and to_aim < 2 * P.radius
+    held = P.slots and me.nheld > 0
+    if want > 0.05 and got < 0.1 * want and not (near or creeping or held):
         me.stuck += 1
         if me.stuck >= STUCK_ROUNDS and P.fgm:
             me.escaping, me.stuck = ESCAPE_ROUNDS, 0
     else:
         me.stuck = 0
-    if not (sx == 0.0 and sy == 0.0):
-        for j in range(me.nseen):
-            S[j].x, S[j].y = S[j].x - sx, S[j].y - sy
-    broadcast(me, out)
+    _moved(me, H, ht, S, P, sx, sy)
+    broadcast(me, P, out)
     return sx, sy, waited
 
 
 @njit(cache=True)
-def broadcast(me, out) -> None:
+def _holders(me, wx: float, wy: float, sx: float, sy: float, keep, kept, P) -> None:
+    """``_holders``: the tree neighbours whose edge alone cuts my step to less than half,
+    the ``TUG`` lowest serial numbers, in order."""
+    me.nheld = 0
+    w = hypot(wx, wy)
+    if w < 0.05 or hypot(sx, sy) > 0.5 * w:
+        return
+    found = np.empty(len(kept), np.int64)
+    n = 0
+    for q in range(len(kept)):
+        ax, ay = limit_step(wx, wy, keep[q : q + 1], P.safe_link, P.speed)
+        if hypot(ax, ay) < 0.5 * w:
+            found[n] = kept[q]
+            n += 1
+    found = np.sort(found[:n])
+    n = min(n, TUG)
+    for q in range(n):
+        me.held[q] = found[q]
+    me.nheld = n
+
+
+@njit(cache=True)
+def _pin(me, H, ht, P) -> None:
+    """``Detour._pin``: rounds the root's edge held me back while I followed a wall; too
+    many, and I leave the path."""
+    if me.detour > 0:
+        me.detour -= 1
+    if me.leaving > 0:
+        me.leaving -= 1
+        return
+    pi = fresh(me, H, ht, P, me.parent)
+    holds = False
+    for q in range(me.nheld):
+        holds = holds or me.held[q] == me.parent
+    pinned = me.f_active and me.on_path and pi >= 0 and H[pi].parent == NONE and holds
+    me.pinned = me.pinned + 1 if pinned else 0
+    if me.pinned >= LEAVE_AFTER and me.detour == 0 and me.has_est:
+        me.leaving, me.pinned, me.rejoin = LEAVE_ROUNDS, 0, False
+
+
+@njit(cache=True)
+def _moved(me, H, ht, S, P, sx: float, sy: float) -> None:
+    """``SortingController.moved``: the step taken; remembered places shift the other way."""
+    if P.slots:
+        _pin(me, H, ht, P)
+    if sx == 0.0 and sy == 0.0:
+        return
+    for j in range(me.nseen):
+        S[j].x, S[j].y = S[j].x - sx, S[j].y - sy
+    if me.has_est:
+        me.est_x, me.est_y = me.est_x - sx, me.est_y - sy
+    if P.slots and me.has_theta:
+        wx, wy = slots.turn(sx, sy, me.theta)
+        if me.has_min:
+            me.min_x, me.min_y = me.min_x - wx, me.min_y - wy
+        if me.has_max:
+            me.max_x, me.max_y = me.max_x - wx, me.max_y - wy
+
+
+@njit(cache=True)
+def broadcast(me, P, out) -> None:
     """Write the message my state says into ``out`` (``SortingController._message``)."""
     out.sn, out.key_v = me.sn, me.key_v
     out.root_v, out.root_s, out.dist, out.parent = me.root_v, me.root_s, me.dist, me.parent
@@ -306,6 +331,19 @@ def broadcast(me, out) -> None:
     out.accept_to = me.acc_child if me.acc else NONE
     out.accept_id = me.acc_rid if me.acc else 0
     out.epoch, out.seq, out.stale, out.need = me.epoch, me.seq, me.stale, me.need
+    mine = me.troot_v == me.root_v and me.troot_s == me.root_s  # theta refers to my root
+    sl = P.slots
+    out.succ, out.succ_v, out.succ_s = sl and me.succ, me.succ_v, me.succ_s
+    out.has_theta, out.theta = sl and mine and me.has_theta, me.theta
+    out.probe_to = me.probe_to if mine else NONE
+    out.has_probe, out.probe_x, out.probe_y = mine and me.has_probe, me.probe_x, me.probe_y
+    out.has_min, out.min_x, out.min_y = sl and me.has_min, me.min_x, me.min_y
+    out.has_max, out.max_x, out.max_y = sl and me.has_max, me.max_x, me.max_y
+    out.length = me.length if sl else 0
+    out.ntug = me.nheld if sl else 0
+    for q in range(TUG):
+        out.tug[q] = me.held[q] if q < out.ntug else NONE
+    out.follows, out.leaving = me.going_round, me.leaving > 0
 
 
 @njit(cache=True)
@@ -383,9 +421,19 @@ def _swarm_round(
         waited[i] = w
 
 
+def _twin(f, name: str):
+    """``f`` under another name. Numba files a cached kernel under its function's name and
+    first line, not under its compile options: a loop compiled on one core and on every
+    core from the same function shares one cache entry, and a process can load the other
+    version (on every core, in a pool's process, is fatal under OpenMP after a fork)."""
+    g = types.FunctionType(f.__code__, f.__globals__, name, f.__defaults__, f.__closure__)
+    g.__qualname__ = name
+    return g
+
+
 # Each loop twice: on one core, and on every core. Robots do not share rows, so both give
 # the same result; the engine takes the second only where that is safe (``sim/engine.py``).
 locate_all = njit(cache=True)(_locate_all)
-locate_all_parallel = njit(cache=True, parallel=True)(_locate_all)
+locate_all_parallel = njit(cache=True, parallel=True)(_twin(_locate_all, "_locate_all_wide"))
 swarm_round = njit(cache=True)(_swarm_round)
-swarm_round_parallel = njit(cache=True, parallel=True)(_swarm_round)
+swarm_round_parallel = njit(cache=True, parallel=True)(_twin(_swarm_round, "_swarm_round_wide"))

@@ -1,4 +1,5 @@
-"""The paper's topological sort on one robot's rows (``controllers/sorting``, rule ``paper``).
+"""The topological sort on one robot's rows (``controllers/sorting``): the paper's
+operations, and the ``slots`` rule's jumps and re-attachments.
 
 Each function takes the robot's own state record ``me``, its heard messages ``H`` (with the
 rounds they were heard, ``ht``), its remembered neighbour positions ``S`` and the shared
@@ -16,6 +17,8 @@ from controllers.arrays.pymath import hypot
 
 NONE = -1
 INSERT, DELETE, NAV_MIN, NAV_MAX, JUMP, REATTACH = 1, 2, 3, 4, 5, 6
+DETOUR_ROUNDS = 2000  # ``controllers/sorting/detour.py``
+DETOUR_DONE = 3.0
 
 
 @njit(cache=True, inline="always")
@@ -146,6 +149,7 @@ def restart(me, P, epoch: int) -> None:
     me.on_path, me.fparent = False, NONE
     me.req = me.acc = False
     me.approach = NONE
+    me.pinned = me.leaving = me.detour = 0
     me.sight, me.sight_wait = P.line_of_sight, 0
     me.seq = me.fresh_seq = 0
     me.stale = False
@@ -314,7 +318,8 @@ def elect(me, H, ht, S, P, mep: int) -> None:
             if not m.complete:
                 kids_complete = False
     me.sub_v, me.sub_s = sv, ss
-    me.complete = agree and me.stable >= P.settle_rounds and kids_complete
+    aligned = me.has_theta or not P.slots  # slots: frames aligned first
+    me.complete = agree and aligned and me.stable >= P.settle_rounds and kids_complete
     if me.parent == NONE and me.complete and count > 0:
         me.go = True
         me.gmax_v, me.gmax_s = me.sub_v, me.sub_s
@@ -324,10 +329,13 @@ def elect(me, H, ht, S, P, mep: int) -> None:
 @njit(cache=True)
 def feedback(me, H, mep: int) -> None:
     sv, ss = me.key_v, me.sn
+    me.has_children = False
     for i in range(me.nheard):
         m = H[i]
-        if my_child(me, m, mep) and key_lt(sv, ss, m.sub_v, m.sub_s):
-            sv, ss = m.sub_v, m.sub_s
+        if my_child(me, m, mep):
+            me.has_children = True
+            if key_lt(sv, ss, m.sub_v, m.sub_s):
+                sv, ss = m.sub_v, m.sub_s
     me.sub_v, me.sub_s = sv, ss
     if me.parent == NONE:
         me.gmax_v, me.gmax_s = sv, ss
@@ -360,17 +368,159 @@ def peer(me, H, sn: int, mep: int) -> int:
 
 
 @njit(cache=True)
-def candidates(me, H, S, P, mep: int, strict: bool, ops, targets) -> int:
+def _names(tug, n: int, sn: int) -> bool:
+    found = False
+    for q in range(n):
+        found = found or tug[q] == sn
+    return found
+
+
+@njit(cache=True)
+def is_tugger(me, H, ht, i: int) -> bool:
+    """Whether heard message ``i`` says I hold its sender back, from a sender with farther
+    to go than I have (``_tuggers``)."""
+    m = H[i]
+    if ht[i] < me.round - 1 or m.epoch != me.epoch:
+        return False
+    if not (m.need > me.need or (m.need == me.need and key_lt(me.key_v, me.sn, m.key_v, m.sn))):
+        return False
+    return _names(m.tug, m.ntug, me.sn)
+
+
+@njit(cache=True)
+def names_me(me, H) -> bool:
+    """A message I hold names me as parent (any epoch, any root)."""
+    found = False
+    for i in range(me.nheard):
+        found = found or H[i].parent == me.sn
+    return found
+
+
+@njit(cache=True)
+def may_jump(me, H, P) -> bool:
+    """``_may_jump``: off the path by every sign I have."""
+    if me.on_path or me.off_path < 3:
+        return False
+    if me.round - me.accepted_at <= P.jump_lock:
+        return False
+    for i in range(me.nheard):
+        m = H[i]
+        if m.parent == me.sn and (m.on_path or (m.sub_v == me.gmax_v and m.sub_s == me.gmax_s)):
+            return False
+    return True
+
+
+@njit(cache=True)
+def jump(me, H, ht, S, P, mep: int, pi: int) -> int:
+    """``_jump``: the path robot to jump to, NONE if none (``pi``: my parent's peer row)."""
+    if not may_jump(me, H, P):
+        return NONE
+    best = bracket = -1
+    for k in range(me.nheard):
+        if H[k].epoch != mep:
+            continue
+        i = fresh(me, H, ht, P, H[k].sn)
+        if i < 0:
+            continue
+        m = H[i]
+        if not (m.go and m.on_path and key_lt(m.key_v, m.sn, me.key_v, me.sn)):
+            continue
+        if m.sn == me.parent or m.requesting:
+            continue
+        if m.succ and key_lt(m.succ_v, m.succ_s, m.key_v, m.sn):
+            continue  # about to be repaired
+        if not in_reach(me, H, S, P, m.sn, True, True):
+            continue
+        if is_above_of(me, H, ht, P, me.sn, m.parent):
+            continue
+        brackets_me = m.succ and key_lt(me.key_v, me.sn, m.succ_v, m.succ_s)
+        if brackets_me and (bracket < 0 or key_lt(H[bracket].key_v, H[bracket].sn, m.key_v, m.sn)):
+            bracket = i
+        if best < 0 or key_lt(H[best].key_v, H[best].sn, m.key_v, m.sn):
+            best = i
+    if bracket >= 0:
+        best = bracket
+    if best < 0:
+        return NONE
+    b = H[best]
+    parent_ok = pi >= 0 and H[pi].on_path and key_lt(H[pi].key_v, H[pi].sn, me.key_v, me.sn)
+    if parent_ok and not key_lt(H[pi].key_v, H[pi].sn, b.key_v, b.sn):
+        return NONE  # my parent is already the nearest below me that I can reach
+    if parent_ok and H[pi].succ and key_lt(me.key_v, me.sn, H[pi].succ_v, H[pi].succ_s):
+        return NONE  # I am where I belong
+    return b.sn
+
+
+@njit(cache=True)
+def reattach(me, H, ht, S, P, mep: int) -> int:
+    """``_reattach`` on the line: the max that holds its parent back, or a robot leaving
+    the path, takes the nearest other robot it can reach as parent (NONE: none)."""
+    leaving = me.leaving > 0
+    anchored_max = me.key_v == me.gmax_v and me.sn == me.gmax_s
+    if me.parent == NONE:
+        return NONE
+    tugged = False
+    if anchored_max and not leaving:
+        i = find(H, me.nheard, me.parent)
+        tugged = i >= 0 and is_tugger(me, H, ht, i)
+    if not (leaving or tugged):
+        return NONE
+    if me.has_children or me.round - me.accepted_at <= P.jump_lock:
+        return NONE
+    if names_me(me, H):
+        return NONE
+    best_d, best_sn = np.inf, NONE
+    for i in range(me.nheard):
+        m = H[i]
+        if m.epoch != mep or m.sn == me.parent:
+            continue
+        if not (m.go and my_root(me, m)) or m.stale or m.requesting or m.parent == NONE:
+            continue
+        if leaving and ((m.key_v == m.gmax_v and m.sn == m.gmax_s) or m.leaving):
+            continue
+        if not in_reach(me, H, S, P, m.sn, True, False):
+            continue
+        j = seen_at(me, S, m.sn)
+        d = hypot(S[j].x, S[j].y)
+        if best_sn == NONE or d < best_d:
+            best_d, best_sn = d, m.sn
+    return best_sn
+
+
+@njit(cache=True)
+def detour_done(me) -> bool:
+    return me.has_est and hypot(me.est_x, me.est_y) < DETOUR_DONE
+
+
+@njit(cache=True)
+def candidates(me, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
     """``_candidates`` into ``ops`` / ``targets``, in order of preference; their count."""
     k = 0
     pi = peer(me, H, me.parent, mep)
-    if pi < 0 or not H[pi].on_path:
+    if me.detour > 0:  # on my own way round: back on the path only at my slot
+        if strict and detour_done(me):
+            t = jump(me, H, ht, S, P, mep, pi)
+            if t != NONE:
+                ops[0], targets[0] = JUMP, t
+                return 1
         return 0
+    if P.slots and strict:
+        t = reattach(me, H, ht, S, P, mep)
+        if t != NONE:
+            ops[0], targets[0] = REATTACH, t
+            return 1
+        t = jump(me, H, ht, S, P, mep, pi)
+        if t != NONE:
+            ops[k], targets[k] = JUMP, t
+            k += 1
+    if pi < 0 or not H[pi].on_path:
+        return k
     pv, ps = H[pi].key_v, H[pi].sn
     gi = peer(me, H, H[pi].parent, mep) if H[pi].parent != NONE else -1
     grand_ok = gi >= 0 and H[gi].on_path and in_reach(me, H, S, P, H[gi].sn, strict, True)
     if me.on_path:
-        if grand_ok and (key_lt(pv, ps, H[gi].key_v, H[gi].sn) or key_lt(me.key_v, me.sn, pv, ps)):
+        wrong = key_lt(pv, ps, H[gi].key_v, H[gi].sn) if gi >= 0 else False
+        if grand_ok and (wrong or key_lt(me.key_v, me.sn, pv, ps) or H[pi].leaving):
             ops[k], targets[k] = DELETE, H[gi].sn
             k += 1
         # insertions, largest key first
@@ -396,7 +546,7 @@ def candidates(me, H, S, P, mep: int, strict: bool, ops, targets) -> int:
                 ops[k], targets[k] = INSERT, H[bi].sn
                 k += 1
     else:
-        if grand_ok and key_lt(me.key_v, me.sn, pv, ps):
+        if grand_ok and (key_lt(me.key_v, me.sn, pv, ps) or H[pi].leaving):
             ops[k], targets[k] = NAV_MIN, H[gi].sn
             k += 1
         if key_lt(pv, ps, me.key_v, me.sn):
@@ -417,11 +567,11 @@ def candidates(me, H, S, P, mep: int, strict: bool, ops, targets) -> int:
 
 
 @njit(cache=True)
-def choose(me, H, S, P, mep: int):
+def choose(me, H, ht, S, P, mep: int):
     """``_choose``: (found, op, target); sets ``approach`` to a partner out of reach."""
-    ops = np.empty(me.nheard + 1, np.int64)
-    targets = np.empty(me.nheard + 1, np.int64)
-    k = candidates(me, H, S, P, mep, True, ops, targets)
+    ops = np.empty(me.nheard + 2, np.int64)
+    targets = np.empty(me.nheard + 2, np.int64)
+    k = candidates(me, H, ht, S, P, mep, True, ops, targets)
     for c in range(k):
         ti = msg(me, H, targets[c], mep)
         if ti >= 0 and not H[ti].requesting:
@@ -429,7 +579,7 @@ def choose(me, H, S, P, mep: int):
     if me.sight:
         # ``_blocked``: held up only by the line-of-sight rule, go ahead after a while
         me.sight = False
-        k = candidates(me, H, S, P, mep, True, ops, targets)
+        k = candidates(me, H, ht, S, P, mep, True, ops, targets)
         first = -1
         for c in range(k):
             if not H[msg(me, H, targets[c], mep)].requesting:
@@ -444,7 +594,7 @@ def choose(me, H, S, P, mep: int):
             else:
                 me.sight_wait = 0
                 return True, ops[first], targets[first]
-    k = candidates(me, H, S, P, mep, False, ops, targets)
+    k = candidates(me, H, ht, S, P, mep, False, ops, targets)
     if k > 0:
         me.approach = targets[0]
     return False, 0, NONE
@@ -455,11 +605,19 @@ def valid(me, H, ht, S, P, mep: int, op: int, target: int) -> bool:
     if op == REATTACH:
         i = fresh(me, H, ht, P, target)
         return i >= 0 and H[i].go and in_reach(me, H, S, P, target, True, False)
-    if op == JUMP:
-        return False  # the paper's rule never jumps
-    ops = np.empty(me.nheard + 1, np.int64)
-    targets = np.empty(me.nheard + 1, np.int64)
-    k = candidates(me, H, S, P, mep, True, ops, targets)
+    if op == JUMP:  # still off the path, and the target still a path robot below me
+        i = fresh(me, H, ht, P, target)
+        return (
+            may_jump(me, H, P)
+            and i >= 0
+            and H[i].on_path
+            and key_lt(H[i].key_v, H[i].sn, me.key_v, me.sn)
+            and in_reach(me, H, S, P, target, True, False)
+            and not is_above_of(me, H, ht, P, me.sn, H[i].parent)
+        )
+    ops = np.empty(me.nheard + 2, np.int64)
+    targets = np.empty(me.nheard + 2, np.int64)
+    k = candidates(me, H, ht, S, P, mep, True, ops, targets)
     found = False
     for c in range(k):
         found = found or (ops[c] == op and targets[c] == target)
@@ -470,6 +628,8 @@ def valid(me, H, ht, S, P, mep: int, op: int, target: int) -> bool:
 def can_accept(me, H, ht, S, P, mep: int, i: int) -> bool:
     m = H[i]
     if not (m.go and my_root(me, m)) or m.sn == me.parent:
+        return False
+    if me.leaving > 0 or me.detour > 0:  # I am to be a leaf: no new children
         return False
     if not in_reach(me, H, S, P, m.sn, True, False):
         return False
@@ -506,6 +666,10 @@ def handshake(me, H, ht, S, P, mep: int, draws) -> None:
                 me.parent = me.req_target
                 me.switches += 1
                 switched = True
+                # a leaf that left the path goes round on its own; a jump ends that
+                gone = me.req_op == REATTACH and me.leaving > 0 and not me.rejoin
+                me.detour = DETOUR_ROUNDS if gone else 0
+                me.leaving = 0
             me.sight = P.line_of_sight
             me.quiet_until = me.round + 2
         elif me.round - me.req_since > P.handshake_timeout:
@@ -520,6 +684,20 @@ def handshake(me, H, ht, S, P, mep: int, draws) -> None:
             me.acc = False
     if switched or me.req or me.acc:
         return
+    if P.slots and me.on_path and me.round >= me.quiet_until:
+        # repairs of the path itself come before serving branch robots
+        ops = np.empty(me.nheard + 2, np.int64)
+        targets = np.empty(me.nheard + 2, np.int64)
+        k = candidates(me, H, ht, S, P, mep, True, ops, targets)
+        delete = False
+        for c in range(k):
+            delete = delete or ops[c] == DELETE
+        if delete:
+            found, op, target = choose(me, H, ht, S, P, mep)
+            if found:
+                me.req, me.req_target, me.req_op = True, target, op
+                me.req_rid = me.req_since = me.round
+                return
     best = -1
     for i in range(me.nheard):
         m = H[i]
@@ -541,7 +719,7 @@ def handshake(me, H, ht, S, P, mep: int, draws) -> None:
     me.approach = NONE
     if me.round < me.quiet_until or me.parent == NONE:
         return
-    found, op, target = choose(me, H, S, P, mep)
+    found, op, target = choose(me, H, ht, S, P, mep)
     if found:
         me.req, me.req_target, me.req_op = True, target, op
         me.req_rid = me.req_since = me.round

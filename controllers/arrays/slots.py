@@ -1,0 +1,474 @@
+"""The ``slots`` rule on one robot's rows, on the line: the turn into the root's frame, rank,
+length and both ends read along the tree (``controllers/sorting/trees.py``), and the way
+to the slot, by a lane when the straight way makes no progress, or to where a branch robot
+waits (``controllers/sorting/motion.py``). Same arguments as ``sort.py``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from controllers.arrays.bug import behind_wall
+from controllers.arrays.motion import beside_parent, toward, tree_ids, wide_goal
+from controllers.arrays.pymath import hypot
+from controllers.arrays.sort import NONE, find, fresh, is_tugger, key_lt, my_root, seen_at
+
+GO_HOLD = 4  # ``controllers/sorting/motion.py``
+TUG_SLACK = 3.0
+FOLLOW_GIVE = 2.0
+TUG_MEMORY = 20
+
+
+# --------------------------------------------------------------- geometry
+@njit(cache=True, inline="always")
+def turn(x: float, y: float, a: float):
+    c, s = math.cos(a), math.sin(a)
+    return c * x - s * y, s * x + c * y
+
+
+@njit(cache=True, inline="always")
+def wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+@njit(cache=True, inline="always")
+def square(x: float) -> float:
+    """``x ** 2`` as CPython computes it, through the C library's ``pow``, which differs
+    from ``x * x`` in the last bit for about one value in a thousand: an exponent the
+    compiler cannot see as a constant keeps it from turning the call into ``x * x``."""
+    return math.pow(x, 2.0 + 0.0 * x)
+
+
+@njit(cache=True)
+def theta_from(ix: float, iy: float, yx: float, yy: float, your_theta: float):
+    """``slots.theta_from``: (found, my turn into the root's frame)."""
+    if hypot(ix, iy) < 1e-6 or hypot(yx, yy) < 1e-6:
+        return False, 0.0
+    mine = math.atan2(iy, ix)
+    yours = math.atan2(-yy, -yx)
+    return True, wrap(your_theta - (mine - yours))
+
+
+@njit(cache=True)
+def beside_gap(ax: float, ay: float, bx: float, by: float, off: float):
+    mx, my = (ax + bx) / 2, (ay + by) / 2
+    lx, ly = bx - ax, by - ay
+    norm = hypot(lx, ly)
+    if norm < 1e-9:
+        return mx, my
+    nx, ny = -ly / norm, lx / norm
+    if nx * -mx + ny * -my < 0:
+        nx, ny = -nx, -ny
+    return mx + nx * off, my + ny * off
+
+
+# --------------------------------------------------------------- the frame
+@njit(cache=True)
+def align(me, H, ht, S, P, mep: int) -> None:
+    """``_align``: my theta from neighbours' probes of me, then a probe of my own."""
+    if not (me.troot_v == me.root_v and me.troot_s == me.root_s):
+        me.has_theta = False
+        me.troot_v, me.troot_s = me.root_v, me.root_s
+        me.tsum_c = me.tsum_s = 0.0
+    if me.key_v == me.root_v and me.sn == me.root_s:
+        me.has_theta, me.theta = True, 0.0
+    else:
+        sns = np.empty(me.nheard, np.int64)
+        rows = np.empty(me.nheard, np.int64)
+        k = 0
+        for i in range(me.nheard):
+            if H[i].epoch == mep:
+                sns[k], rows[k] = H[i].sn, i
+                k += 1
+        order = np.argsort(sns[:k])
+        for q in range(k):
+            i = rows[order[q]]
+            m = H[i]
+            if m.probe_to != me.sn or not m.has_theta or not m.has_probe:
+                continue
+            if not my_root(me, m) or ht[i] != me.round:
+                continue
+            j = seen_at(me, S, m.sn)
+            if j < 0 or S[j].lr != me.round - 1:
+                continue
+            bx, by = S[j].lx, S[j].ly
+            still = not (me.go or m.go) or hypot(bx - S[j].x, by - S[j].y) < P.still
+            if not still:
+                continue
+            ok, sample = theta_from(bx, by, m.probe_x, m.probe_y, m.theta)
+            if not ok:
+                continue
+            w = square(bx) + square(by)
+            me.tsum_c = me.tsum_c + w * math.cos(sample)
+            me.tsum_s = me.tsum_s + w * math.sin(sample)
+            me.has_theta, me.theta = True, math.atan2(me.tsum_s, me.tsum_c)
+    me.probe_to, me.has_probe = NONE, False
+    if me.has_theta:
+        # sorted(sn for near if without a theta) or sorted(near), near: my root's, in reach
+        best_without = NONE
+        n_without = n_near = 0
+        sns = np.empty(me.nheard, np.int64)
+        without = np.empty(me.nheard, np.bool_)
+        for i in range(me.nheard):
+            m = H[i]
+            if m.epoch != mep or not my_root(me, m) or seen_at(me, S, m.sn) < 0:
+                continue
+            sns[n_near], without[n_near] = m.sn, not m.has_theta
+            n_without += not m.has_theta
+            n_near += 1
+        if n_near > 0:
+            if n_without > 0:
+                pick = np.sort(sns[:n_near][without[:n_near]])
+            else:
+                pick = np.sort(sns[:n_near])
+            best_without = pick[me.round % len(pick)]
+            j = seen_at(me, S, best_without)
+            me.probe_to, me.has_probe = best_without, True
+            me.probe_x, me.probe_y = S[j].x, S[j].y
+    for j in range(me.nseen):
+        S[j].lx, S[j].ly, S[j].lr = S[j].x, S[j].y, me.round
+
+
+# ------------------------------------------------------- along the tree
+@njit(cache=True)
+def walk(me, H, ht, S, P, first: int, down: bool):
+    """``_walk``: (row of the farthest robot I sense along the tree from ``first``, hops);
+    row -1 when ``first`` is not heard lately or not sensed."""
+    i = fresh(me, H, ht, P, first)
+    if i < 0 or seen_at(me, S, first) < 0:
+        return -1, 0
+    hops = 1
+    visited = np.empty(me.nheard + 2, np.int64)
+    visited[0], visited[1] = me.sn, first
+    nv = 2
+    while True:
+        m = H[i]
+        nxt = m.fparent if down else m.parent
+        if nxt == NONE or seen_at(me, S, nxt) < 0:
+            return i, hops
+        for v in range(nv):
+            if visited[v] == nxt:
+                return i, hops
+        n = fresh(me, H, ht, P, nxt)
+        if n < 0 or not H[n].go or (down and not H[n].on_path):
+            return i, hops
+        if nv == len(visited):
+            return i, hops
+        visited[nv] = nxt
+        nv += 1
+        i, hops = n, hops + 1
+
+
+@njit(cache=True)
+def chain(me, H, ht, S, P) -> None:
+    """``_chain`` on the line: rank, path length, vectors to both ends in the root's frame."""
+    me.off_path = 0 if me.on_path else me.off_path + 1
+    fi = fresh(me, H, ht, P, me.fparent) if me.fparent != NONE else -1
+    me.succ = fi >= 0
+    if fi >= 0:
+        me.succ_v, me.succ_s = H[fi].key_v, H[fi].sn
+    me.has_min = False
+    if me.parent == NONE:
+        me.has_min, me.min_x, me.min_y = True, 0.0, 0.0
+    else:
+        a, hops = walk(me, H, ht, S, P, me.parent, False)
+        if a >= 0:
+            me.dist = H[a].dist + hops
+            if H[a].has_min and me.has_theta:
+                j = seen_at(me, S, H[a].sn)
+                ex, ey = turn(S[j].x, S[j].y, me.theta)
+                me.has_min, me.min_x, me.min_y = True, ex + H[a].min_x, ey + H[a].min_y
+    me.has_max, me.length = False, 0
+    if me.key_v == me.gmax_v and me.sn == me.gmax_s:
+        me.has_max, me.max_x, me.max_y, me.length = True, 0.0, 0.0, me.dist + 1
+    elif me.on_path and fi >= 0 and H[fi].parent == me.sn:
+        z, _ = walk(me, H, ht, S, P, me.fparent, True)
+        if z >= 0:
+            me.length = H[z].length
+            if H[z].has_max and me.has_theta:
+                j = seen_at(me, S, H[z].sn)
+                ex, ey = turn(S[j].x, S[j].y, me.theta)
+                me.has_max, me.max_x, me.max_y = True, ex + H[z].max_x, ey + H[z].max_y
+
+
+# ------------------------------------------------------------- the goal
+@njit(cache=True)
+def slot_goal(me, P):
+    """``_slot_goal`` on the line: (found, x, y), my slot filtered over rounds."""
+    n, k = me.length, me.dist
+    if not me.has_theta or not me.has_min or not me.has_max:
+        return False, 0.0, 0.0
+    if n < 3 or not 0 < k < n - 1:
+        return False, 0.0, 0.0
+    f = k / (n - 1)
+    sx = me.min_x + (me.max_x - me.min_x) * f
+    sy = me.min_y + (me.max_y - me.min_y) * f
+    gx, gy = turn(sx, sy, -me.theta)
+    if not me.has_est or hypot(gx - me.est_x, gy - me.est_y) > P.goal_jump:
+        ex, ey = gx, gy
+    else:
+        a = P.goal_smoothing
+        ex, ey = me.est_x + a * (gx - me.est_x), me.est_y + a * (gy - me.est_y)
+    me.has_est, me.est_x, me.est_y = True, ex, ey
+    if hypot(ex, ey) < P.deadband:
+        return True, 0.0, 0.0
+    return True, ex, ey
+
+
+@njit(cache=True)
+def walled(nx: float, ny: float, across: float, walls, P):
+    """``_walled``: whether a sensed boundary leaves no room for a lane on the + and -
+    sides of the line."""
+    room = P.lane + P.radius + P.clearance + 0.3
+    plus = minus = False
+    for w in range(len(walls)):
+        ax, ay, bx, by = walls[w, 0], walls[w, 1], walls[w, 2], walls[w, 3]
+        for t in (0.0, 0.25, 0.5, 0.75, 1.0):
+            c = across + (ax + (bx - ax) * t) * nx + (ay + (by - ay) * t) * ny
+            plus = plus or 0 < c < room
+            minus = minus or -room < c <= 0
+    return plus, minus
+
+
+@njit(cache=True)
+def by_lane(me, P, gx: float, gy: float, walls):
+    """``_by_lane`` on the line: the way to my slot."""
+    d = hypot(gx, gy)
+    if d < me.lane_best - P.lane_progress:
+        me.lane_best, me.lane_wait = d, 0
+    else:
+        me.lane_wait += 1
+    if me.lane_rounds == 0 and me.lane_wait >= P.lane_patience and d > 1.0:
+        failed = d > me.lane_from - P.lane_progress
+        me.lane_not = me.lane_side if failed else 0.0
+        me.lane_from = d
+        me.lane_rounds, me.lane_side = P.lane_rounds, 0.0
+    if me.lane_rounds <= 0 or not me.has_min or not me.has_max:
+        return gx, gy
+    ax, ay = turn(me.max_x - me.min_x, me.max_y - me.min_y, -me.theta)
+    norm = hypot(ax, ay)
+    if norm < 1e-9:
+        return gx, gy
+    me.lane_rounds -= 1
+    ax, ay = ax / norm, ay / norm
+    nx, ny = -ay, ax
+    mx, my = -gx, -gy
+    along, across = mx * ax + my * ay, mx * nx + my * ny
+    if me.lane_side == 0.0:
+        plus, minus = walled(nx, ny, across, walls, P)
+        if plus != minus:  # a lane against a wall would be no lane at all
+            me.lane_side = -1.0 if plus else 1.0
+        elif me.lane_not != 0.0:
+            me.lane_side = -me.lane_not
+        elif abs(across) < 0.5:
+            me.lane_side = 1.0 if along < 0 else -1.0
+        else:
+            me.lane_side = 1.0 if across > 0 else -1.0
+    lane = me.lane_side * P.lane
+    if abs(along) < 0.3:
+        me.lane_rounds = 0
+        me.lane_best, me.lane_wait = d, 0
+        return gx, gy
+    off = lane - across
+    w = max(0.0, min(1.0, 1.0 - abs(off) / 1.2))
+    return -ax * along * w + nx * off, -ay * along * w + ny * off
+
+
+@njit(cache=True)
+def waiting_point(me, H, S, P, px: float, py: float):
+    """``_waiting_point`` on the line: beside the edge I will be inserted into, or past my
+    parent toward the end where my place is."""
+    pm = H[find(H, me.nheard, me.parent)]
+    js = seen_at(me, S, pm.fparent) if pm.on_path and pm.fparent != NONE else -1
+    bracketed = (
+        pm.succ
+        and key_lt(pm.key_v, pm.sn, me.key_v, me.sn)
+        and key_lt(me.key_v, me.sn, pm.succ_v, pm.succ_s)
+    )
+    if js >= 0 and bracketed:
+        return beside_gap(px, py, S[js].x, S[js].y, P.beside)
+    if pm.on_path and me.has_theta:
+        th = me.theta
+        if bracketed and pm.has_max and pm.length > pm.dist + 1:
+            tx, ty = turn(pm.max_x, pm.max_y, -th)
+            f = 1.0 / (pm.length - 1 - pm.dist)
+            return beside_gap(px, py, px + tx * f, py + ty * f, P.beside)
+        below = key_lt(me.key_v, me.sn, pm.key_v, pm.sn)
+        has = pm.has_min if below else pm.has_max
+        ex0 = pm.min_x if below else pm.max_x
+        ey0 = pm.min_y if below else pm.max_y
+        if not bracketed and has and hypot(ex0, ey0) > 1e-9:
+            ex, ey = turn(ex0, ey0, -th)
+            f = min(1.0, P.seek / hypot(ex, ey))
+            return px + ex * f, py + ey * f
+    return beside_parent(me, H, S, P, px, py)
+
+
+# ------------------------------------------------------------- the tugs
+@njit(cache=True)
+def cut_off(me, H, ht, S, P, ids, n: int, out) -> int:
+    """``_cut_off``: neighbours in reach whose parent is gone, after ``ids[:n]`` in
+    ``out``; the new count."""
+    lag = me.seq - P.seq_margin
+    k = n
+    for i in range(me.nheard):
+        m = H[i]
+        if ht[i] < me.round - 1 or not m.go or m.epoch != me.epoch or not my_root(me, m):
+            continue
+        if m.seq >= lag:
+            continue
+        j = seen_at(me, S, m.sn)
+        if j < 0:
+            continue
+        dup = False
+        for q in range(n):
+            dup = dup or ids[q] == m.sn
+        if dup or hypot(S[j].x, S[j].y) > P.safe_link:
+            continue
+        out[k] = m.sn
+        k += 1
+    return k
+
+
+@njit(cache=True)
+def give(me, H, ht, sn: int) -> float:
+    """``_give``: room on my edge to a neighbour that comes round a wall to me."""
+    i = find(H, me.nheard, sn)
+    if i < 0 or ht[i] < me.round - 1 or H[i].follows != me.sn:
+        return 0.0
+    for q in range(H[i].ntug):
+        if H[i].tug[q] != me.sn:
+            return 0.0
+    return FOLLOW_GIVE
+
+
+@njit(cache=True)
+def tugger(me, H, ht, S, P, ids, n: int, walls) -> int:
+    """``_tugger``: the farthest tree neighbour that says I hold it back; and one behind a
+    wall from me, for ``TUG_MEMORY`` rounds after its word or until I see it."""
+    now = me.round
+    best, best_d, live = NONE, -1.0, False
+    for i in range(me.nheard):
+        if not is_tugger(me, H, ht, i):
+            continue
+        sn = H[i].sn
+        inside = False
+        for q in range(n):
+            inside = inside or ids[q] == sn
+        if not inside:
+            continue
+        j = seen_at(me, S, sn)
+        d = hypot(S[j].x, S[j].y)
+        if not live or d > best_d:
+            best, best_d, live = sn, d, True
+    if live:
+        me.tug_sn, me.tug_until = best, now + TUG_MEMORY
+    sn = me.tug_sn
+    if sn == NONE or now > me.tug_until:
+        return NONE
+    inside = False
+    for q in range(n):
+        inside = inside or ids[q] == sn
+    if not inside:
+        return NONE
+    j = seen_at(me, S, sn)
+    seen = not behind_wall(S[j].x, S[j].y, walls, P.sense_range)
+    if not live and seen:
+        me.tug_sn, me.tug_until = NONE, 0
+        return NONE
+    return sn
+
+
+# ------------------------------------------------------------- the step
+@njit(cache=True)
+def _own_goal(me, H, ht, S, P, mep: int, px: float, py: float, lanes: bool, walls):
+    """``_own_goal``: (found, x, y)."""
+    if me.detour > 0 and me.has_est:
+        return True, me.est_x, me.est_y
+    if me.approach != NONE and seen_at(me, S, me.approach) >= 0:
+        gx, gy = toward(me, S, P, me.approach)
+        return True, gx, gy
+    if me.on_path:
+        ok, gx, gy = slot_goal(me, P)
+        if ok:
+            if lanes:
+                gx, gy = by_lane(me, P, gx, gy, walls)
+            return True, gx, gy
+        jf = seen_at(me, S, me.fparent)
+        if jf < 0:
+            return False, 0.0, 0.0
+        gx, gy = (px + S[jf].x) / 2, (py + S[jf].y) / 2
+        if P.goal_pairs > 1:
+            gx, gy = wide_goal(me, H, ht, S, P, gx, gy)
+        return True, gx, gy
+    gx, gy = waiting_point(me, H, S, P, px, py)
+    return True, gx, gy
+
+
+@njit(cache=True)
+def motion(me, H, ht, S, P, mep: int, walls):
+    """``_motion`` under the slots rule: (goal x, goal y, keep, keep ids)."""
+    ids = np.empty(2 * me.nheard + 3, np.int64)
+    n = tree_ids(me, H, S, mep, ids)
+    tree_n = n
+    n = cut_off(me, H, ht, S, P, ids, tree_n, ids)
+    keep = np.empty((n, 3))
+    for q in range(n):
+        j = seen_at(me, S, ids[q])
+        keep[q, 0], keep[q, 1] = S[j].x, S[j].y
+        keep[q, 2] = (me.round - S[j].t) * P.speed + give(me, H, ht, ids[q])
+    kept = ids[:n].copy()
+    if me.round - me.go_round < GO_HOLD:
+        return 0.0, 0.0, keep, kept
+    if me.go and (me.parent == NONE or (me.key_v == me.gmax_v and me.sn == me.gmax_s)):
+        return 0.0, 0.0, keep, kept  # the min and the max hold still
+    jp = seen_at(me, S, me.parent)
+    if jp < 0:
+        me.need = 0.0
+        return 0.0, 0.0, keep, kept
+    px, py = S[jp].x, S[jp].y
+    t = tugger(me, H, ht, S, P, ids, tree_n, walls)
+    me.following = t
+    own, ox, oy = _own_goal(me, H, ht, S, P, mep, px, py, t == NONE, walls)
+    ja = seen_at(me, S, me.approach) if me.approach != NONE else -1
+    if ja >= 0:
+        me.need = hypot(S[ja].x, S[ja].y)
+    else:
+        me.need = hypot(ox, oy) if own else 0.0
+    if t != NONE:
+        li = find(H, me.nheard, t)
+        if li >= 0:
+            me.need = min(me.need, max(0.0, H[li].need - 0.01))
+    if t == NONE and not own:
+        return 0.0, 0.0, keep, kept
+    gx, gy = (ox, oy) if own else (0.0, 0.0)
+    if t != NONE:
+        j = seen_at(me, S, t)
+        tx, ty = S[j].x, S[j].y
+        d = hypot(tx, ty)
+        if behind_wall(tx, ty, walls, P.sense_range):
+            # go its way round the wall, and ask it for room on our edge to do so
+            gx, gy = tx, ty
+            me.going_round = t
+        else:
+            near = P.safe_link - TUG_SLACK
+            f = max(0.0, d - near) / d if d > 1e-9 else 0.0
+            gx, gy = tx * f, ty * f
+    me.aim_x, me.aim_y = gx, gy
+    norm = hypot(gx, gy)
+    if norm > P.speed:
+        gx, gy = gx / norm * P.speed, gy / norm * P.speed
+    return gx, gy, keep, kept
+
+
+@njit(cache=True)
+def followed(me, H, ht, kept) -> bool:
+    """Whether a tree neighbour is going round a wall to me."""
+    for q in range(len(kept)):
+        i = find(H, me.nheard, kept[q])
+        if i >= 0 and ht[i] >= me.round - 1 and H[i].follows == me.sn:
+            return True
+    return False
