@@ -41,8 +41,8 @@ class EngineError(ValueError):
 
 def supports(rule: str, avoidance: str, shaped: bool = False) -> bool:
     """Whether the array engine runs this rule and avoidance method: the paper's rule, or
-    the slots rule on the line (the shapes run on objects)."""
-    return rule in ("paper", "slots") and avoidance in ("none", "fgm") and not shaped
+    the slots rule on the line and on every shape."""
+    return rule in ("paper", "slots") and avoidance in ("none", "fgm")
 
 
 class ArrayEngine:

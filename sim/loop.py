@@ -111,9 +111,8 @@ class Simulation:
         arrays = supports(s.sorting.rule, av.method, s.shaped)
         if engine == "arrays" and not arrays:
             raise EngineError(
-                f"the array engine runs the paper and slots rules with avoidance none or fgm "
-                f"on the line, not rule {s.sorting.rule!r} with {av.method!r} on a "
-                f"{s.formation.shape}"
+                f"the array engine runs the paper and slots rules with avoidance none or fgm, "
+                f"not rule {s.sorting.rule!r} with {av.method!r}"
             )
         self.engine: ArrayEngine | None = None
         if arrays and engine != "objects":

@@ -141,12 +141,49 @@ def test_slots_rule_writes_the_same_result_file(tmp_path, capsys):
     assert files["arrays"]["line"]["formed"]
 
 
-def test_asking_the_arrays_for_a_shape_is_bad_input(capsys):
+def _shape(shape: str, n: int, seed: int, **faults) -> sc.Scenario:
+    side = 100 * (n / 60) ** 0.5  # the paper's density
+    return sc.from_dict(
+        {
+            "robots": {"count": n},
+            "world": {"size": [side, side]},
+            "seed": seed,
+            "formation": {"shape": shape},
+            "stop": {"until": "line", "max_rounds": 3000},
+            **faults,
+        }
+    )
+
+
+@pytest.mark.parametrize(
+    "shape, n, seed, rounds",
+    [
+        ("ring", 30, 0, 300),
+        ("square", 30, 0, 400),
+        ("spiral", 30, 0, 600),  # the spiral closes: count, strays and the closing word
+        ("ring", 60, 3, 900),  # the path hung across the ring: the fold leaves it
+    ],
+)
+def test_shapes_agree(shape, n, seed, rounds):
+    s = _shape(shape, n, seed)
+    objects, arrays = Simulation(s, engine="objects"), Simulation(s, engine="arrays")
+    _agree(objects, arrays, rounds=rounds)
+    assert objects.result(0.0).line["formed"]
+
+
+def test_a_shape_that_loses_its_min_agrees():
+    # a new root keeps the heading of the shape the swarm has been building
+    s = _shape("square", 30, 2, events=[{"round": 150, "remove_rank": [0]}])
+    _agree(Simulation(s, engine="objects"), Simulation(s, engine="arrays"), rounds=500)
+
+
+def test_asking_the_arrays_for_orca_is_bad_input(capsys):
     from sim.cli import main
 
-    assert main(["run", "scenarios/shapes/ring-120.yaml", "--engine", "arrays"]) == 2
+    args = ["run", "scenarios/paper-15.yaml", "--engine", "arrays", "--avoidance", "orca"]
+    assert main(args) == 2
     err = capsys.readouterr().err.strip()
-    assert err.count("\n") == 0 and "--engine" in err and "ring-120.yaml" in err
+    assert err.count("\n") == 0 and "--engine" in err and "paper-15.yaml" in err
 
 
 def test_a_round_on_every_core_is_the_round_on_one():

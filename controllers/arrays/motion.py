@@ -68,31 +68,100 @@ def beside_parent(me, H, S, P, px: float, py: float):
     return px / d * (d - stop), py / d * (d - stop)
 
 
+_EMPTY = np.iinfo(np.int64).min  # a slot never used
+_DUMMY = np.iinfo(np.int64).min + 1  # a slot whose key was discarded
+
+
+@njit(cache=True, inline="always")
+def _hash(k: int) -> np.uint64:
+    """CPython's hash of a small int, as an unsigned size (-1 hashes to -2)."""
+    return np.uint64(-2 if k == -1 else k)
+
+
+@njit(cache=True)
+def _insert_clean(table, mask: int, k: int) -> None:
+    hs = _hash(k)
+    perturb = hs
+    i = np.int64(hs & np.uint64(mask))
+    while True:
+        if table[i] == _EMPTY:
+            table[i] = k
+            return
+        if i + 9 <= mask:
+            for j in range(1, 10):
+                if table[i + j] == _EMPTY:
+                    table[i + j] = k
+                    return
+        perturb >>= np.uint64(5)
+        i = np.int64((np.uint64(i) * np.uint64(5) + np.uint64(1) + perturb) & np.uint64(mask))
+
+
+@njit(cache=True)
+def _set_add(table, fill_used, k: int):
+    """``set.add`` as CPython 3.11 does it (``setobject.c``); the table, maybe resized."""
+    hs = _hash(k)
+    mask = len(table) - 1
+    i = np.int64(hs & np.uint64(mask))
+    free = -1
+    perturb = hs
+    while True:
+        probes = 9 if i + 9 <= mask else 0
+        e = i
+        while True:
+            if table[e] == _EMPTY:
+                if free >= 0:
+                    table[free] = k
+                    fill_used[1] += 1
+                    return table
+                fill_used[0] += 1
+                fill_used[1] += 1
+                table[e] = k
+                if fill_used[0] * 5 < mask * 3:
+                    return table
+                size = 8
+                while size <= fill_used[1] * 4:
+                    size <<= 1
+                new = np.full(size, _EMPTY, np.int64)
+                for q in range(len(table)):
+                    if table[q] != _EMPTY and table[q] != _DUMMY:
+                        _insert_clean(new, size - 1, table[q])
+                fill_used[0] = fill_used[1]
+                return new
+            if table[e] == k:
+                return table
+            if table[e] == _DUMMY and free < 0:
+                free = e
+            e += 1
+            if probes == 0:
+                break
+            probes -= 1
+        perturb >>= np.uint64(5)
+        i = np.int64((np.uint64(i) * np.uint64(5) + np.uint64(1) + perturb) & np.uint64(mask))
+
+
 @njit(cache=True)
 def tree_ids(me, H, S, mep: int, ids) -> int:
     """My tree neighbours whose place I know, into ``ids``: parent, children, the partner
-    of my request and the child I accepted (``tree``, as the controller lists them); their
-    count."""
-    cand = np.empty(me.nheard + 3, np.int64)
-    c = 0
-    cand[c] = me.parent
-    c += 1
+    of my request and the child I accepted, in the order the controller's set of them
+    iterates (``tree = {parent, *children}``, then ``add``, ``discard(NONE)``): an edge
+    pulled back at full length ties with another now and then, and the first kept wins.
+    Their count."""
+    table = np.full(8, _EMPTY, np.int64)
+    fill_used = np.zeros(2, np.int64)
+    table = _set_add(table, fill_used, me.parent)
     for i in range(me.nheard):
         if my_child(me, H[i], mep):
-            cand[c] = H[i].sn
-            c += 1
-    cand[c] = me.req_target if me.req else NONE
-    cand[c + 1] = me.acc_child if me.acc else NONE
-    c += 2
+            table = _set_add(table, fill_used, H[i].sn)
+    if me.req:
+        table = _set_add(table, fill_used, me.req_target)
+    if me.acc:
+        table = _set_add(table, fill_used, me.acc_child)
     n = 0
-    for k in range(c):
-        sn = cand[k]
-        if sn == NONE or seen_at(me, S, sn) < 0:
+    for q in range(len(table)):
+        sn = table[q]
+        if sn in (_EMPTY, _DUMMY, NONE):  # discard(NONE)
             continue
-        dup = False
-        for q in range(n):
-            dup = dup or ids[q] == sn
-        if not dup:
+        if seen_at(me, S, sn) >= 0:
             ids[n] = sn
             n += 1
     return n

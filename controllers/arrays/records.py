@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from controllers.arrays.shapes import SHAPES
 from controllers.messages import NONE, TUG
 from controllers.params import RobotParams
 
@@ -199,6 +200,23 @@ STATE = np.dtype(
         ("f_taut", np.int64),
         ("f_turns", np.int64),
         ("f_following", np.int64),
+        # a formation other than the line (``controllers/sorting``)
+        ("size", np.int64),
+        ("count", np.int64),
+        ("has_heading", np.bool_),
+        ("heading", np.float64),
+        ("has_kept", np.bool_),
+        ("kept_heading", np.float64),
+        ("size_since", np.int64),
+        ("factor", np.float64),
+        ("closing", np.int64),
+        ("strays", np.int64),
+        ("close_wait", np.int64),
+        ("stalled", np.int64),
+        ("untugged_until", np.int64),
+        ("fold_best", np.float64),
+        ("fold_wait", np.int64),
+        ("folded", np.bool_),
     ]
 )
 
@@ -234,6 +252,9 @@ PARAMS = np.dtype(
         ("lane_rounds", np.int64),
         ("seek", np.float64),
         ("deadband", np.float64),
+        ("shape", np.int64),  # ``controllers/arrays/shapes.SHAPES``, 0 the line
+        ("spacing", np.float64),
+        ("shaped", np.bool_),
         # avoidance: 0 none, 1 follow-the-gap
         ("fgm", np.bool_),
         ("alpha", np.float64),
@@ -280,6 +301,9 @@ def params_record(
         "lane_rounds": so.lane_rounds,
         "seek": so.seek,
         "deadband": so.deadband,
+        "shape": SHAPES[so.shape],
+        "spacing": so.spacing,
+        "shaped": so.rule == "slots" and so.shape != "line",
         "fgm": method == "fgm",
         "alpha": alpha,
         "beta": beta,
@@ -305,6 +329,7 @@ def new_state(sn: int, value: float, params: RobotParams) -> np.ndarray:
     r["probe_to"], r["tug_sn"], r["following"], r["going_round"] = NONE, NONE, NONE, NONE
     r["lane_best"] = r["lane_from"] = np.inf
     r["f_side"], r["f_hit"], r["f_best"], r["f_following"] = 1.0, np.inf, np.inf, NONE
+    r["size"], r["factor"], r["fold_best"] = 1, 1.0, np.inf
     return row
 
 
@@ -317,6 +342,8 @@ OPTIONAL = {
     "probe_at": ("has_probe", ("probe_x", "probe_y")),
     "succ_key": ("succ", ("succ_v", "succ_s")),
     "_goal_est": ("has_est", ("est_x", "est_y")),
+    "heading": ("has_heading", ("heading",)),
+    "kept_heading": ("has_kept", ("kept_heading",)),
 }
 
 

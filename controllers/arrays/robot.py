@@ -20,6 +20,7 @@ from controllers.arrays.avoid import follow_the_gap, limit_step, obstacles, pull
 from controllers.arrays.motion import beside_parent, toward, tree_ids, wide_goal
 from controllers.arrays.pymath import hypot
 from controllers.arrays.records import TUG
+from controllers.arrays.shapes import closed
 from controllers.arrays.sort import (
     NONE,
     elect,
@@ -142,6 +143,7 @@ def _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws, heard_at, seen_at_
     me.round += 1
     me.aim_x = me.aim_y = 0.0
     me.following = me.going_round = NONE
+    me.folded = False
     _recall(me, S, P, nb_sn, nb_xy, seen_at_)
     _hear(me, H, ht, P, inbox, heard_at)
     newest = me.epoch
@@ -161,13 +163,13 @@ def _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws, heard_at, seen_at_
     if not me.go:
         elect(me, H, ht, S, P, mep)
     if me.go:
-        feedback(me, H, mep)
+        feedback(me, H, P, mep)
         freshness(me, H, ht, S, P, mep)
     if me.go and me.go_round < 0:
         me.go_round = me.round
     if me.go:
         handshake(me, H, ht, S, P, mep, draws)
-        feedback(me, H, mep)
+        feedback(me, H, P, mep)
         if P.slots:
             slots.chain(me, H, ht, S, P)
             return slots.motion(me, H, ht, S, P, mep, walls)
@@ -235,8 +237,7 @@ def robot_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, discs, walls, draws, out, 
     sx, sy = limit_step(fx, fy, keep, P.safe_link, P.speed)
     if P.slots:
         _holders(me, fx, fy, sx, sy, keep, kept, P)
-    anchored = me.go and (me.parent == NONE or (me.key_v == me.gmax_v and me.sn == me.gmax_s))
-    if sx == 0.0 and sy == 0.0 and not anchored:
+    if sx == 0.0 and sy == 0.0 and not slots.anchored(me, P):
         found, bx, by = pull_back(keep, P.safe_link, P.speed)
         if found:
             fx, fy, waited = _avoid(bx, by, obs, P, False)
@@ -287,6 +288,9 @@ def _pin(me, H, ht, P) -> None:
     if me.leaving > 0:
         me.leaving -= 1
         return
+    if P.shaped and closed(P.shape) and slots.fold_stuck(me, P):
+        me.leaving, me.fold_wait, me.rejoin = LEAVE_ROUNDS, 0, True
+        return
     pi = fresh(me, H, ht, P, me.parent)
     holds = False
     for q in range(me.nheld):
@@ -302,6 +306,8 @@ def _moved(me, H, ht, S, P, sx: float, sy: float) -> None:
     """``SortingController.moved``: the step taken; remembered places shift the other way."""
     if P.slots:
         _pin(me, H, ht, P)
+    if P.shaped:
+        slots.tug_stalled(me, P, sx, sy)
     if sx == 0.0 and sy == 0.0:
         return
     for j in range(me.nseen):
@@ -344,6 +350,10 @@ def broadcast(me, P, out) -> None:
     for q in range(TUG):
         out.tug[q] = me.held[q] if q < out.ntug else NONE
     out.follows, out.leaving = me.going_round, me.leaving > 0
+    sh = P.shaped
+    out.size, out.count = me.size if sh else 0, me.count if sh else 0
+    out.has_heading, out.heading = sh and me.has_heading, me.heading
+    out.closing, out.strays = me.closing if sh else 0, me.strays if sh else 0
 
 
 @njit(cache=True)

@@ -14,26 +14,33 @@ from numba import njit
 from controllers.arrays.bug import behind_wall
 from controllers.arrays.motion import beside_parent, toward, tree_ids, wide_goal
 from controllers.arrays.pymath import hypot
+from controllers.arrays.shapes import (
+    SPIRAL,
+    centre,
+    loose,
+    shape_n,
+    shape_slot,
+    slot_point,
+    turn,
+    wrap,
+)
 from controllers.arrays.sort import NONE, find, fresh, is_tugger, key_lt, my_root, seen_at
 
 GO_HOLD = 4  # ``controllers/sorting/motion.py``
 TUG_SLACK = 3.0
 FOLLOW_GIVE = 2.0
 TUG_MEMORY = 20
+TUG_PATIENCE = 8
+UNTUGGED = 60
+LANE_SEARCH = 40
+CLOSE_HOLD = 20  # ``controllers/sorting/trees.py``
+CLOSE_PACE = 0.5
+CLOSE_PATIENCE = 200
+FOLD_AFTER = 60  # ``controllers/sorting/detour.py``
+DETOUR_DONE = 3.0
 
 
 # --------------------------------------------------------------- geometry
-@njit(cache=True, inline="always")
-def turn(x: float, y: float, a: float):
-    c, s = math.cos(a), math.sin(a)
-    return c * x - s * y, s * x + c * y
-
-
-@njit(cache=True, inline="always")
-def wrap(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi
-
-
 @njit(cache=True, inline="always")
 def square(x: float) -> float:
     """``x ** 2`` as CPython computes it, through the C library's ``pow``, which differs
@@ -164,18 +171,21 @@ def walk(me, H, ht, S, P, first: int, down: bool):
 
 @njit(cache=True)
 def chain(me, H, ht, S, P) -> None:
-    """``_chain`` on the line: rank, path length, vectors to both ends in the root's frame."""
+    """``_chain``: rank, path length, vectors to both ends in the root's frame; on a shape,
+    its heading and how far it has closed."""
     me.off_path = 0 if me.on_path else me.off_path + 1
     fi = fresh(me, H, ht, P, me.fparent) if me.fparent != NONE else -1
     me.succ = fi >= 0
     if fi >= 0:
         me.succ_v, me.succ_s = H[fi].key_v, H[fi].sn
     me.has_min = False
+    closing = me.closing + 1 if me.closing > 0 else 0
     if me.parent == NONE:
         me.has_min, me.min_x, me.min_y = True, 0.0, 0.0
     else:
         a, hops = walk(me, H, ht, S, P, me.parent, False)
         if a >= 0:
+            closing = H[a].closing + 1 if H[a].closing > 0 else 0  # its word is a round old
             me.dist = H[a].dist + hops
             if H[a].has_min and me.has_theta:
                 j = seen_at(me, S, H[a].sn)
@@ -192,21 +202,62 @@ def chain(me, H, ht, S, P) -> None:
                 j = seen_at(me, S, H[z].sn)
                 ex, ey = turn(S[j].x, S[j].y, me.theta)
                 me.has_max, me.max_x, me.max_y = True, ex + H[z].max_x, ey + H[z].max_y
+    if not P.shaped:
+        return
+    if me.parent == NONE and not me.has_heading:
+        # the shape reaches out toward where the max is when motion starts; a root elected
+        # after a fault keeps the heading of the shape the swarm has been building
+        if me.has_kept:
+            me.has_heading, me.heading = True, me.kept_heading
+        elif me.has_max and hypot(me.max_x, me.max_y) > 1e-9:
+            me.has_heading, me.heading = True, math.atan2(me.max_y, me.max_x)
+    if me.parent == NONE:
+        whole = 0 < me.count <= me.length
+        wait = me.strays > 0 and me.closing == CLOSE_HOLD and me.close_wait < CLOSE_PATIENCE
+        me.close_wait = me.close_wait + 1 if whole and wait else 0
+        closing = (me.closing if wait else me.closing + 1) if whole else 0
+    me.closing = closing
+    me.factor = close_up(me, P, closing)
+
+
+@njit(cache=True)
+def close_up(me, P, closing: int) -> float:
+    """``Trees.close_up``: the factor on the shape's spacing, ``closing`` rounds after the
+    root learnt the path holds every robot."""
+    top = loose(P.shape)
+    if top == 1.0 or closing == 0:
+        return top
+    n = me.count
+    px, py = slot_point(P.shape, n - 1, n, P.spacing)
+    out = hypot(px, py)
+    rate = CLOSE_PACE * P.speed / max(out, 1e-9)
+    return max(1.0, top - max(0, closing - CLOSE_HOLD) * rate)
 
 
 # ------------------------------------------------------------- the goal
 @njit(cache=True)
 def slot_goal(me, P):
-    """``_slot_goal`` on the line: (found, x, y), my slot filtered over rounds."""
+    """``_slot_goal``: (found, x, y), my slot on the min-max segment, or my rank's slot of
+    the shape, filtered over rounds."""
     n, k = me.length, me.dist
-    if not me.has_theta or not me.has_min or not me.has_max:
+    if not me.has_theta:
         return False, 0.0, 0.0
-    if n < 3 or not 0 < k < n - 1:
-        return False, 0.0, 0.0
-    f = k / (n - 1)
-    sx = me.min_x + (me.max_x - me.min_x) * f
-    sy = me.min_y + (me.max_y - me.min_y) * f
-    gx, gy = turn(sx, sy, -me.theta)
+    if P.shaped:
+        if k <= 0:
+            return False, 0.0, 0.0
+        ok, hx, hy = shape_slot(me, P, k)
+        if not ok:
+            return False, 0.0, 0.0
+        gx, gy = turn(hx, hy, -me.theta)
+    else:
+        if not me.has_min or not me.has_max:
+            return False, 0.0, 0.0
+        if n < 3 or not 0 < k < n - 1:
+            return False, 0.0, 0.0
+        f = k / (n - 1)
+        sx = me.min_x + (me.max_x - me.min_x) * f
+        sy = me.min_y + (me.max_y - me.min_y) * f
+        gx, gy = turn(sx, sy, -me.theta)
     if not me.has_est or hypot(gx - me.est_x, gy - me.est_y) > P.goal_jump:
         ex, ey = gx, gy
     else:
@@ -234,8 +285,54 @@ def walled(nx: float, ny: float, across: float, walls, P):
 
 
 @njit(cache=True)
+def lane_frame(me, P, gx: float, gy: float):
+    """``_lane_frame``: (found, direction x, y, normal x, y, along, across, outside)."""
+    if not P.shaped:
+        if not me.has_min or not me.has_max:
+            return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+        ax, ay = turn(me.max_x - me.min_x, me.max_y - me.min_y, -me.theta)
+        norm = hypot(ax, ay)
+        if norm < 1e-9:
+            return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+        ax, ay = ax / norm, ay / norm
+        nx, ny = -ay, ax
+        mx, my = -gx, -gy
+        return True, ax, ay, nx, ny, mx * ax + my * ay, mx * nx + my * ny, 0.0
+    k, n = me.dist, shape_n(me)
+    reach = min(LANE_SEARCH, math.ceil(hypot(gx, gy) / P.spacing) + 2)
+    best, j, found, hx, hy = math.inf, k, False, 0.0, 0.0
+    for i in range(k - reach, k + reach + 1):
+        ok, vx, vy = shape_slot(me, P, i)
+        if ok and 0 <= i < n:
+            d = vx * vx + vy * vy
+            if d < best:
+                best, j, found, hx, hy = d, i, True, vx, vy
+    oka, pax, pay = shape_slot(me, P, j - 1)
+    okb, pbx, pby = shape_slot(me, P, j + 1)
+    if not (found and oka and okb):
+        return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    ax, ay = turn(pbx - pax, pby - pay, -me.theta)
+    norm = hypot(ax, ay)
+    if norm < 1e-9:
+        return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    ax, ay = ax / norm, ay / norm
+    nx, ny = -ay, ax
+    tx, ty = turn(hx, hy, -me.theta)
+    mx, my = -tx, -ty
+    along = (j - k) * P.spacing * me.factor + mx * ax + my * ay
+    out = 0.0
+    has_c, cx, cy = centre(P.shape, n, P.spacing)
+    if has_c:
+        cx, cy = turn(cx, cy, me.heading)
+        cx, cy = turn(me.min_x + cx - hx, me.min_y + cy - hy, -me.theta)
+        out = -1.0 if cx * nx + cy * ny > 0 else 1.0
+    return True, ax, ay, nx, ny, along, mx * nx + my * ny, out
+
+
+@njit(cache=True)
 def by_lane(me, P, gx: float, gy: float, walls):
-    """``_by_lane`` on the line: the way to my slot."""
+    """``_by_lane``: the way to my slot, through a lane beside the line (or the shape) when
+    the straight way makes no progress."""
     d = hypot(gx, gy)
     if d < me.lane_best - P.lane_progress:
         me.lane_best, me.lane_wait = d, 0
@@ -246,17 +343,18 @@ def by_lane(me, P, gx: float, gy: float, walls):
         me.lane_not = me.lane_side if failed else 0.0
         me.lane_from = d
         me.lane_rounds, me.lane_side = P.lane_rounds, 0.0
-    if me.lane_rounds <= 0 or not me.has_min or not me.has_max:
+    if me.lane_rounds <= 0:
         return gx, gy
-    ax, ay = turn(me.max_x - me.min_x, me.max_y - me.min_y, -me.theta)
-    norm = hypot(ax, ay)
-    if norm < 1e-9:
+    ok, ax, ay, nx, ny, along, across, out = lane_frame(me, P, gx, gy)
+    if not ok:
         return gx, gy
     me.lane_rounds -= 1
-    ax, ay = ax / norm, ay / norm
-    nx, ny = -ay, ax
-    mx, my = -gx, -gy
-    along, across = mx * ax + my * ay, mx * nx + my * ny
+    if me.lane_side == 0.0 and out != 0.0:
+        # on a ring or a square, a lane outside the shape: a slot on a corner (or on the
+        # convex side of any bend) is open to the outside
+        plus, minus = walled(nx, ny, across, walls, P)
+        side = out if not (plus if out > 0 else minus) else -out
+        me.lane_side = side if me.lane_not != side else -side
     if me.lane_side == 0.0:
         plus, minus = walled(nx, ny, across, walls, P)
         if plus != minus:  # a lane against a wall would be no lane at all
@@ -290,6 +388,9 @@ def waiting_point(me, H, S, P, px: float, py: float):
     )
     if js >= 0 and bracketed:
         return beside_gap(px, py, S[js].x, S[js].y, P.beside)
+    if pm.on_path and me.has_theta and P.shaped:
+        below = key_lt(me.key_v, me.sn, pm.key_v, pm.sn)
+        return shape_wait(me, H, S, P, px, py, pm.dist, bracketed, below)
     if pm.on_path and me.has_theta:
         th = me.theta
         if bracketed and pm.has_max and pm.length > pm.dist + 1:
@@ -305,6 +406,30 @@ def waiting_point(me, H, S, P, px: float, py: float):
             f = min(1.0, P.seek / hypot(ex, ey))
             return px + ex * f, py + ey * f
     return beside_parent(me, H, S, P, px, py)
+
+
+@njit(cache=True)
+def shape_wait(me, H, S, P, px: float, py: float, d: int, bracketed: bool, below: bool):
+    """``_shape_wait``: my parent's successor is a slot on from my parent, and robots below
+    (above) my key lie back (on) along the shape."""
+    ok, hx, hy = shape_slot(me, P, d)
+    if not ok:
+        return beside_parent(me, H, S, P, px, py)
+    if bracketed:
+        okn, nx, ny = shape_slot(me, P, d + 1)
+        if not okn:
+            return beside_parent(me, H, S, P, px, py)
+        tx, ty = turn(nx - hx, ny - hy, -me.theta)
+        return beside_gap(px, py, px + tx, py + ty, P.beside)
+    hops = max(1, int(np.rint(P.seek / (P.spacing * me.factor))))
+    f = d - hops if below else d + hops
+    oka, pax, pay = shape_slot(me, P, f - 1)
+    okb, pbx, pby = shape_slot(me, P, f + 1)
+    if not (oka and okb) or hypot(pbx - pax, pby - pay) < 1e-9:
+        return beside_parent(me, H, S, P, px, py)
+    ax, ay = turn(pax - hx, pay - hy, -me.theta)
+    bx, by = turn(pbx - hx, pby - hy, -me.theta)
+    return beside_gap(px + ax, py + ay, px + bx, py + by, P.beside)
 
 
 # ------------------------------------------------------------- the tugs
@@ -350,6 +475,8 @@ def tugger(me, H, ht, S, P, ids, n: int, walls) -> int:
     """``_tugger``: the farthest tree neighbour that says I hold it back; and one behind a
     wall from me, for ``TUG_MEMORY`` rounds after its word or until I see it."""
     now = me.round
+    if now < me.untugged_until:
+        return NONE
     best, best_d, live = NONE, -1.0, False
     for i in range(me.nheard):
         if not is_tugger(me, H, ht, i):
@@ -421,9 +548,14 @@ def motion(me, H, ht, S, P, mep: int, walls):
         keep[q, 0], keep[q, 1] = S[j].x, S[j].y
         keep[q, 2] = (me.round - S[j].t) * P.speed + give(me, H, ht, ids[q])
     kept = ids[:n].copy()
+    if P.shaped and me.on_path:
+        ja, jb = seen_at(me, S, me.parent), seen_at(me, S, me.fparent)
+        me.folded = (
+            ja >= 0 and jb >= 0 and hypot(S[ja].x - S[jb].x, S[ja].y - S[jb].y) <= P.safe_link
+        )
     if me.round - me.go_round < GO_HOLD:
         return 0.0, 0.0, keep, kept
-    if me.go and (me.parent == NONE or (me.key_v == me.gmax_v and me.sn == me.gmax_s)):
+    if anchored(me, P):
         return 0.0, 0.0, keep, kept  # the min and the max hold still
     jp = seen_at(me, S, me.parent)
     if jp < 0:
@@ -432,7 +564,8 @@ def motion(me, H, ht, S, P, mep: int, walls):
     px, py = S[jp].x, S[jp].y
     t = tugger(me, H, ht, S, P, ids, tree_n, walls)
     me.following = t
-    own, ox, oy = _own_goal(me, H, ht, S, P, mep, px, py, t == NONE, walls)
+    lanes = t == NONE and P.shape != SPIRAL
+    own, ox, oy = _own_goal(me, H, ht, S, P, mep, px, py, lanes, walls)
     ja = seen_at(me, S, me.approach) if me.approach != NONE else -1
     if ja >= 0:
         me.need = hypot(S[ja].x, S[ja].y)
@@ -462,6 +595,43 @@ def motion(me, H, ht, S, P, mep: int, walls):
     if norm > P.speed:
         gx, gy = gx / norm * P.speed, gy / norm * P.speed
     return gx, gy, keep, kept
+
+
+@njit(cache=True)
+def anchored(me, P) -> bool:
+    """The min and the max hold still once the tree goes; on a shape, only the min."""
+    top = me.key_v == me.gmax_v and me.sn == me.gmax_s and not P.shaped
+    return me.go and (me.parent == NONE or top)
+
+
+@njit(cache=True)
+def tug_stalled(me, P, sx: float, sy: float) -> None:
+    """``_tug_stalled``: following a tugger without moving for ``TUG_PATIENCE`` rounds, I
+    go my own way for ``UNTUGGED`` rounds."""
+    if me.following == NONE:
+        me.stalled = 0
+        return
+    still = hypot(sx, sy) < P.lane_progress / 10
+    me.stalled = me.stalled + 1 if still else 0
+    if me.stalled >= TUG_PATIENCE:
+        me.stalled = 0
+        me.tug_sn, me.tug_until = NONE, 0
+        me.untugged_until = me.round + UNTUGGED
+
+
+@njit(cache=True)
+def fold_stuck(me, P) -> bool:
+    """``_fold_stuck``: I am the fold of a path hung across the shape."""
+    top = me.key_v == me.gmax_v and me.sn == me.gmax_s
+    if not me.on_path or me.detour > 0 or not me.has_est or top:
+        me.fold_best, me.fold_wait = math.inf, 0
+        return False
+    d = hypot(me.est_x, me.est_y)
+    if d < me.fold_best - P.lane_progress:
+        me.fold_best, me.fold_wait = d, 0
+    else:
+        me.fold_wait += 1
+    return me.fold_wait >= FOLD_AFTER and d > DETOUR_DONE and me.nheld > 0 and me.folded
 
 
 @njit(cache=True)

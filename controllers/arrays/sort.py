@@ -14,11 +14,15 @@ import numpy as np
 from numba import njit
 
 from controllers.arrays.pymath import hypot
+from controllers.arrays.shapes import across, wrap
 
 NONE = -1
 INSERT, DELETE, NAV_MIN, NAV_MAX, JUMP, REATTACH = 1, 2, 3, 4, 5, 6
 DETOUR_ROUNDS = 2000  # ``controllers/sorting/detour.py``
 DETOUR_DONE = 3.0
+COUNT_SETTLE = 10  # ``controllers/sorting/trees.py``
+COUNT_DROP = 100
+STRAY = 2.0
 
 
 @njit(cache=True, inline="always")
@@ -149,6 +153,11 @@ def restart(me, P, epoch: int) -> None:
     me.on_path, me.fparent = False, NONE
     me.req = me.acc = False
     me.approach = NONE
+    if me.has_heading and me.has_theta:
+        # the shape's heading in my own frame: should I be the new root, the shape keeps
+        # its orientation
+        me.has_kept, me.kept_heading = True, wrap(me.heading - me.theta)
+    me.count, me.has_heading = 0, False
     me.pinned = me.leaving = me.detour = 0
     me.sight, me.sight_wait = P.line_of_sight, 0
     me.seq = me.fresh_seq = 0
@@ -303,12 +312,12 @@ def elect(me, H, ht, S, P, mep: int) -> None:
     agree = not me.lagging
     sv, ss = me.key_v, me.sn
     kids_complete = True
-    count = 0
+    heard = 0
     for i in range(me.nheard):
         m = H[i]
         if m.epoch != mep:
             continue
-        count += 1
+        heard += 1
         same = my_root(me, m)
         if not same:
             agree = False
@@ -318,16 +327,47 @@ def elect(me, H, ht, S, P, mep: int) -> None:
             if not m.complete:
                 kids_complete = False
     me.sub_v, me.sub_s = sv, ss
+    if P.shaped:
+        count_robots(me, H, mep)
     aligned = me.has_theta or not P.slots  # slots: frames aligned first
     me.complete = agree and aligned and me.stable >= P.settle_rounds and kids_complete
-    if me.parent == NONE and me.complete and count > 0:
+    if me.parent == NONE and me.complete and heard > 0:
         me.go = True
         me.gmax_v, me.gmax_s = me.sub_v, me.sub_s
+        if P.shaped:
+            me.count = me.size  # every subtree reported complete with its size
 
 
 # ----------------------------------------------------------- feedback tree
 @njit(cache=True)
-def feedback(me, H, mep: int) -> None:
+def count_robots(me, H, mep: int) -> None:
+    """``_count``: robots in my subtree, the count copied down from the root (which takes
+    a size that stood still long enough), and the strays, path robots far from their
+    slots."""
+    size = 1
+    strays = 0
+    for i in range(me.nheard):
+        if my_child(me, H[i], mep):
+            size += H[i].size
+            strays += H[i].strays
+    far = not me.has_est or hypot(me.est_x, me.est_y) > STRAY
+    me.strays = int(me.on_path and me.parent != NONE and far) + strays
+    if size != me.size:
+        me.size, me.size_since = size, me.round
+    if me.parent == NONE:
+        settle = COUNT_SETTLE if me.size > me.count else COUNT_DROP
+        if me.round - me.size_since >= settle:
+            me.count = me.size
+    else:
+        pi = msg(me, H, me.parent, mep)
+        if pi >= 0 and H[pi].count > 0:
+            me.count = H[pi].count
+            if H[pi].has_heading:
+                me.has_heading, me.heading = True, H[pi].heading
+
+
+@njit(cache=True)
+def feedback(me, H, P, mep: int) -> None:
     sv, ss = me.key_v, me.sn
     me.has_children = False
     for i in range(me.nheard):
@@ -349,6 +389,8 @@ def feedback(me, H, mep: int) -> None:
                 me.gmax_v, me.gmax_s = H[pi].gmax_v, H[pi].gmax_s
             me.dist = H[pi].dist + 1
     me.on_path = me.sub_v == me.gmax_v and me.sub_s == me.gmax_s
+    if P.shaped:
+        count_robots(me, H, mep)
     me.fparent = NONE
     if me.on_path and not (me.key_v == me.gmax_v and me.sn == me.gmax_s):
         for i in range(me.nheard):
@@ -453,17 +495,20 @@ def jump(me, H, ht, S, P, mep: int, pi: int) -> int:
 
 @njit(cache=True)
 def reattach(me, H, ht, S, P, mep: int) -> int:
-    """``_reattach`` on the line: the max that holds its parent back, or a robot leaving
-    the path, takes the nearest other robot it can reach as parent (NONE: none)."""
+    """``_reattach``: the max that holds its parent back (on the line), a robot leaving the
+    path, or a branch robot tied to its parent across a ring or a square, takes the
+    nearest other robot it can reach as parent (on its own side of the shape); NONE: none."""
     leaving = me.leaving > 0
-    anchored_max = me.key_v == me.gmax_v and me.sn == me.gmax_s
+    anchored_max = me.key_v == me.gmax_v and me.sn == me.gmax_s and not P.shaped
     if me.parent == NONE:
         return NONE
+    jp = seen_at(me, S, me.parent)
+    tied = P.shaped and not me.on_path and jp >= 0 and across(me, P, S[jp].x, S[jp].y)
     tugged = False
-    if anchored_max and not leaving:
+    if anchored_max and not (leaving or tied):
         i = find(H, me.nheard, me.parent)
         tugged = i >= 0 and is_tugger(me, H, ht, i)
-    if not (leaving or tugged):
+    if not (leaving or tied or tugged):
         return NONE
     if me.has_children or me.round - me.accepted_at <= P.jump_lock:
         return NONE
@@ -481,6 +526,8 @@ def reattach(me, H, ht, S, P, mep: int) -> int:
         if not in_reach(me, H, S, P, m.sn, True, False):
             continue
         j = seen_at(me, S, m.sn)
+        if tied and across(me, P, S[j].x, S[j].y):
+            continue
         d = hypot(S[j].x, S[j].y)
         if best_sn == NONE or d < best_d:
             best_d, best_sn = d, m.sn
