@@ -10,14 +10,11 @@ import numpy as np
 from numba import njit
 
 from controllers.arrays.pymath import hypot
+from controllers.bug import BEHIND, BoundaryFollower
 
-BEHIND = 0.15
-PATIENCE = 8
-PROGRESS = 0.3
-KEEP = 1.3
-TAUT_KEEP = 0.9
-LONGEST = 400
-TURN_AFTER = 10
+_F = BoundaryFollower()  # its settings, as constants the kernels are compiled with
+PATIENCE, PROGRESS, KEEP, TAUT_KEEP = _F.patience, _F.progress, _F.keep, _F.taut_keep
+LONGEST, TURN_AFTER = _F.longest, _F.turn_after
 
 
 @njit(cache=True)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from controllers.arrays import records
 from controllers.arrays.records import (
     KEYS,
     MESSAGE,
@@ -27,15 +28,8 @@ from controllers.readings import Readings
 from controllers.robot import Command
 from controllers.sorting.controller import Decision
 
-# optional fields of a ``Message``: the record's flag, and its value fields
-OPTIONAL = {
-    "succ_key": ("succ", ("succ_v", "succ_s")),
-    "theta": ("has_theta", ("theta",)),
-    "probe_at": ("has_probe", ("probe_x", "probe_y")),
-    "to_min": ("has_min", ("min_x", "min_y")),
-    "to_max": ("has_max", ("max_x", "max_y")),
-    "heading": ("has_heading", ("heading",)),
-}
+# the optional fields a ``Message`` has: the record's flag, and its value fields
+OPTIONAL = {k: v for k, v in records.OPTIONAL.items() if v[0] in MESSAGE.names}
 _KEYED = ("key_v", "root_v", "root_s", "sub_v", "sub_s", "gmax_v", "gmax_s")
 _RECORD_ONLY = {f for flag, fields in OPTIONAL.values() for f in (flag, *fields)} | {"ntug"}
 
@@ -70,14 +64,8 @@ def to_message(r: np.void) -> Message:
         for name in MESSAGE.names
         if name not in _KEYED and name not in _RECORD_ONLY and name != "tug"
     }
-    for name, (flag, fields) in OPTIONAL.items():
-        if not r[flag]:
-            plain[name] = None
-        elif len(fields) == 1:
-            plain[name] = float(r[fields[0]])
-        else:
-            a, b = (r[f].item() for f in fields)
-            plain[name] = (float(a), int(b)) if name == "succ_key" else (a, b)
+    for name in OPTIONAL:
+        plain[name] = records.optional(r, name)
     plain["tug"] = tuple(int(x) for x in r["tug"][: int(r["ntug"])])
     return Message(
         key=(float(r["key_v"]), sn),

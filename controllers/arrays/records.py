@@ -347,6 +347,16 @@ OPTIONAL = {
 }
 
 
+def optional(row: np.void, name: str):
+    """An optional field (``OPTIONAL``) of a state or message record: None, a value, or a
+    tuple of values."""
+    flag, fields = OPTIONAL[name]
+    if not row[flag]:
+        return None
+    values = tuple(row[f].item() for f in fields)
+    return values[0] if len(values) == 1 else values
+
+
 def read_field(row: np.void, name: str):
     """A state field as the object controller has it: keys as (value, serial number),
     requests as (target, op) or None, the rest as Python values."""
@@ -358,11 +368,7 @@ def read_field(row: np.void, name: str):
     if name == "request":
         return (int(row["req_target"]), int(row["req_op"])) if row["req"] else None
     if name in OPTIONAL:
-        flag, fields = OPTIONAL[name]
-        if not row[flag]:
-            return None
-        values = tuple(row[f].item() for f in fields)
-        return values[0] if len(values) == 1 else values
+        return optional(row, name)
     if name == "held_by":
         return tuple(int(x) for x in row["held"][: int(row["nheld"])])
     if name in STATE.names:

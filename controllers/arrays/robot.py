@@ -32,12 +32,8 @@ from controllers.arrays.sort import (
     restart,
     seen_at,
 )
-
-STUCK_ROUNDS = 3
-ESCAPE_ROUNDS = 5
-CREEP = 6.0
-LEAVE_AFTER = 30  # ``controllers/sorting/detour.py``
-LEAVE_ROUNDS = 200
+from controllers.robot import CREEP, ESCAPE_ROUNDS, STUCK_ROUNDS
+from controllers.sorting.detour import LEAVE_AFTER, LEAVE_ROUNDS
 
 
 # ----------------------------------------------------------------- memory

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 from numba import njit
 
 from controllers import shapes as py
@@ -115,11 +114,6 @@ def slot_point(shape: int, k: int, n: int, spacing: float):
     phi = _spiral_phi((k - 1) * spacing / b)
     r = b * phi
     return r * math.cos(phi - 2 * math.pi), r * math.sin(phi - 2 * math.pi)
-
-
-def check(shape: str, n: int, spacing: float) -> np.ndarray:
-    """Every slot of a shape, from the kernel (for tests against ``controllers.shapes``)."""
-    return np.array([slot_point(SHAPES[shape], k, n, spacing) for k in range(n)])
 
 
 # ------------------------------------------------------- on a robot's rows

@@ -25,19 +25,17 @@ from controllers.arrays.shapes import (
     wrap,
 )
 from controllers.arrays.sort import NONE, find, fresh, is_tugger, key_lt, my_root, seen_at
-
-GO_HOLD = 4  # ``controllers/sorting/motion.py``
-TUG_SLACK = 3.0
-FOLLOW_GIVE = 2.0
-TUG_MEMORY = 20
-TUG_PATIENCE = 8
-UNTUGGED = 60
-LANE_SEARCH = 40
-CLOSE_HOLD = 20  # ``controllers/sorting/trees.py``
-CLOSE_PACE = 0.5
-CLOSE_PATIENCE = 200
-FOLD_AFTER = 60  # ``controllers/sorting/detour.py``
-DETOUR_DONE = 3.0
+from controllers.sorting.detour import DETOUR_DONE, FOLD_AFTER
+from controllers.sorting.motion import (
+    FOLLOW_GIVE,
+    GO_HOLD,
+    LANE_SEARCH,
+    TUG_MEMORY,
+    TUG_PATIENCE,
+    TUG_SLACK,
+    UNTUGGED,
+)
+from controllers.sorting.trees import CLOSE_HOLD, CLOSE_PACE, CLOSE_PATIENCE
 
 
 # --------------------------------------------------------------- geometry

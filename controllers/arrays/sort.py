@@ -15,14 +15,11 @@ from numba import njit
 
 from controllers.arrays.pymath import hypot
 from controllers.arrays.shapes import across, wrap
+from controllers.sorting.detour import DETOUR_DONE, DETOUR_ROUNDS
+from controllers.sorting.trees import COUNT_DROP, COUNT_SETTLE, STRAY
 
 NONE = -1
 INSERT, DELETE, NAV_MIN, NAV_MAX, JUMP, REATTACH = 1, 2, 3, 4, 5, 6
-DETOUR_ROUNDS = 2000  # ``controllers/sorting/detour.py``
-DETOUR_DONE = 3.0
-COUNT_SETTLE = 10  # ``controllers/sorting/trees.py``
-COUNT_DROP = 100
-STRAY = 2.0
 
 
 @njit(cache=True, inline="always")
