@@ -52,7 +52,7 @@ class Message:
     # starts a new ``epoch``, and every message of an older epoch is ignored
     epoch: int = 0
     seq: int = 0  # the root's round counter, copied down the tree from parent to child
-    stale: bool = False  # my seq has not advanced for a neighbour timeout: I am cut off
+    stale: bool = False  # cut off: my seq stands still, and my parent is silent or cut off
     # ``slots`` rule (controllers/slots.py). ``theta`` turns my frame into the root's;
     # ``probe`` is my bearing to one neighbour still without a theta, so that it can
     # work out its own; the vectors are in the root's frame

@@ -202,6 +202,7 @@ def newest_seq(me, H, ht, P, pi: int) -> int:
 
 @njit(cache=True)
 def freshness(me, H, ht, S, P, mep: int) -> None:
+    pi = -1
     if me.parent == NONE:
         me.seq += 1
     else:
@@ -211,8 +212,9 @@ def freshness(me, H, ht, S, P, mep: int) -> None:
     if me.seq != me.fresh_seq:
         me.fresh_seq, me.fresh_round = me.seq, me.round
     silent = me.round - me.fresh_round
-    me.stale = silent > P.stale_rounds
-    if not me.stale:
+    # cut off where a parent falls silent, and below it once the parent says so
+    me.stale = silent > P.stale_rounds and (pi < 0 or H[pi].stale)
+    if not me.stale or me.round - me.accepted_at <= P.jump_lock:
         return
     best_d, best_sn, best_i = np.inf, NONE, -1
     for i in range(me.nheard):
@@ -239,13 +241,10 @@ def freshness(me, H, ht, S, P, mep: int) -> None:
 @njit(cache=True)
 def join(me, H, ht, S, P, mep: int) -> bool:
     """``_join``: a late robot attaches to the nearest live neighbour."""
-    count = 0
+    going = False
     for i in range(me.nheard):
-        if H[i].epoch == mep:
-            count += 1
-            if not H[i].go:
-                return False
-    if count == 0 or me.lagging:
+        going = going or (H[i].epoch == mep and H[i].go)
+    if not going or me.lagging:
         return False
     for i in range(me.nheard):
         if H[i].epoch == mep and key_lt(me.key_v, me.sn, H[i].root_v, H[i].root_s):
@@ -256,7 +255,7 @@ def join(me, H, ht, S, P, mep: int) -> bool:
     best_d, best_i, best_sn = np.inf, -1, NONE
     for i in range(me.nheard):
         m = H[i]
-        if m.epoch != mep or m.stale:
+        if m.epoch != mep or m.stale or not m.go:
             continue
         j = seen_at(me, S, m.sn)
         if j < 0:
@@ -282,7 +281,8 @@ def elect(me, H, ht, S, P, mep: int) -> None:
     if pi >= 0 and H[pi].go and my_root(me, H[pi]):
         me.go = True
         return
-    if pi < 0 and join(me, H, ht, S, P, mep):
+    lost = pi < 0 or ht[pi] < me.round - P.fresh_rounds
+    if lost and join(me, H, ht, S, P, mep):
         return
     if me.round < me.hold:
         return

@@ -15,7 +15,9 @@ class Election:
         if pm is not None and pm.go and pm.root == self.root:
             self.go = True
             return
-        if pm is None and self._join(msgs, rd):
+        # a parent I no longer hear may have gone on without me: the election may be over
+        lost = pm is None or self.heard[self.parent][1] < self.round - self.opts.fresh_rounds
+        if lost and self._join(msgs, rd):
             return
         if self.round < self._hold:
             return

@@ -49,6 +49,7 @@ class Recovery:
         from it, a few rounds late at most), so adoption never closes a cycle. A robot cut
         off for long with nobody live in reach (the min is gone) starts a new election.
         """
+        pm = None
         if self.parent == NONE:
             self.seq += 1
         else:
@@ -60,8 +61,16 @@ class Recovery:
         if self.seq != self._fresh_seq:
             self._fresh_seq, self._fresh_round = self.seq, self.round
         silent = self.round - self._fresh_round
-        self.stale = silent > self.opts.stale_rounds
+        # The cut is where a parent falls silent; below it, a robot is cut off once its
+        # parent says it is. A seq that stands still is not enough by itself: down a path
+        # of hundreds it arrives in waves, and stood still for 10 rounds at 250 robots,
+        # which cut a healthy path and unzipped it.
+        self.stale = silent > self.opts.stale_rounds and (pm is None or pm.stale)
         if not self.stale:
+            return
+        if self.round - self._accepted_at <= self.opts.jump_lock:
+            # a robot I accepted lately may be my child already, its message saying so
+            # still on its way: adopted for its seq, it closed a cycle over a slow bus
             return
         live = [
             m
@@ -113,14 +122,18 @@ class Recovery:
         self.quiet_until = self.round + 2
 
     def _join(self, msgs: dict[int, Message], rd: Readings) -> bool:
-        """A robot that arrives after the election (all its neighbours already go) attaches
-        to the nearest live one; if it is smaller than their root, it calls a new election."""
-        if not msgs or not all(m.go for m in msgs.values()) or self.lagging:
+        """A robot that arrives after the election (a neighbour already goes, and I hear no
+        parent) attaches to the nearest live robot of the tree; if it is smaller than their
+        root, it calls a new election. Robots left behind together wait for none of each
+        other: four cut off from the swarm by a lost minimum over a slow bus had each
+        waited for the others to go, for ever."""
+        if not msgs or not any(m.go for m in msgs.values()) or self.lagging:
             return False
         if any(self.key < m.root for m in msgs.values()):
             self._restart(self.epoch + 1)
             return True
-        live = [m for m in msgs.values() if not m.stale]
+        # the live tree, not the robots left behind with me
+        live = [m for m in msgs.values() if m.go and not m.stale]
         near = sorted(
             (math.hypot(*rd.neighbours[m.sn]), m.sn) for m in live if m.sn in rd.neighbours
         )
