@@ -159,13 +159,13 @@ def _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws, heard_at, seen_at_
     if not me.go:
         elect(me, H, ht, S, P, mep)
     if me.go:
-        feedback(me, H, P, mep)
+        feedback(me, H, ht, P, mep)
         freshness(me, H, ht, S, P, mep)
     if me.go and me.go_round < 0:
         me.go_round = me.round
     if me.go:
         handshake(me, H, ht, S, P, mep, draws)
-        feedback(me, H, P, mep)
+        feedback(me, H, ht, P, mep)
         if P.slots:
             slots.chain(me, H, ht, S, P)
             return slots.motion(me, H, ht, S, P, mep, walls)

@@ -364,14 +364,25 @@ def count_robots(me, H, mep: int) -> None:
 
 
 @njit(cache=True)
-def feedback(me, H, P, mep: int) -> None:
+def feedback(me, H, ht, P, mep: int) -> None:
     sv, ss = me.key_v, me.sn
     me.has_children = False
+    kids = np.empty(me.nheard, np.int64)
+    nk = 0
     for i in range(me.nheard):
         m = H[i]
         if my_child(me, m, mep):
             me.has_children = True
+            kids[nk] = m.sn
+            nk += 1
             if key_lt(sv, ss, m.sub_v, m.sub_s):
+                sv, ss = m.sub_v, m.sub_s
+    if P.slots:  # ``_grandchildren``: heard this round, naming a child as parent
+        for i in range(me.nheard):
+            m = H[i]
+            if not (ht[i] == me.round and m.epoch == mep and my_root(me, m)):
+                continue
+            if _names(kids, nk, m.parent) and key_lt(sv, ss, m.sub_v, m.sub_s):
                 sv, ss = m.sub_v, m.sub_s
     me.sub_v, me.sub_s = sv, ss
     if me.parent == NONE:
@@ -392,9 +403,25 @@ def feedback(me, H, P, mep: int) -> None:
     if me.on_path and not (me.key_v == me.gmax_v and me.sn == me.gmax_s):
         for i in range(me.nheard):
             m = H[i]
-            if my_child(me, m, mep) and m.sub_v == me.gmax_v and m.sub_s == me.gmax_s:
+            if my_child(me, m, mep) and (
+                (m.sub_v == me.gmax_v and m.sub_s == me.gmax_s)
+                or (P.slots and _below(me, H, ht, mep, m.sn))
+            ):
                 me.fparent = m.sn
                 break
+
+
+@njit(cache=True)
+def _below(me, H, ht, mep: int, child: int) -> bool:
+    """``_grandchildren(msgs).get(child) == self.gmax``."""
+    found, bv, bs = False, 0.0, 0
+    for i in range(me.nheard):
+        m = H[i]
+        if not (ht[i] == me.round and m.epoch == mep and my_root(me, m) and m.parent == child):
+            continue
+        if not found or key_lt(bv, bs, m.sub_v, m.sub_s):
+            found, bv, bs = True, m.sub_v, m.sub_s
+    return found and bv == me.gmax_v and bs == me.gmax_s
 
 
 # -------------------------------------------------------------- operations
@@ -729,14 +756,14 @@ def handshake(me, H, ht, S, P, mep: int, draws) -> None:
     if switched or me.req or me.acc:
         return
     if P.slots and me.on_path and me.round >= me.quiet_until:
-        # repairs of the path itself come before serving branch robots
+        # repairs and growth of the path itself come before serving branch robots
         ops = np.empty(me.nheard + 2, np.int64)
         targets = np.empty(me.nheard + 2, np.int64)
         k = candidates(me, H, ht, S, P, mep, True, ops, targets)
-        delete = False
+        own = False
         for c in range(k):
-            delete = delete or ops[c] == DELETE
-        if delete:
+            own = own or ops[c] == DELETE or ops[c] == INSERT
+        if own:
             found, op, target = choose(me, H, ht, S, P, mep)
             if found:
                 me.req, me.req_target, me.req_op = True, target, op

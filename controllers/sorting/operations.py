@@ -77,10 +77,12 @@ class Operations:
         if switched or self.request is not None or self.accepted is not None:
             return
         if self.slots and self.on_path and self.round >= self.quiet_until:
-            # repairs of the path itself come before serving branch robots: a path robot
-            # kept busy accepting requests never fixes the inversion they all depend on
+            # repairs and growth of the path itself come before serving branch robots: a
+            # path robot kept busy accepting requests never fixes the inversion they all
+            # depend on, nor inserts the robot waiting beside it (at 250 robots, jumps
+            # kept the path robots busy and the path grew a third of a robot a round)
             own = self._candidates(msgs, rd)
-            if any(op == DELETE for op, _ in own):
+            if any(op in (DELETE, INSERT) for op, _ in own):
                 choice = self._choose(msgs, rd)
                 if choice is not None:
                     self.request = _Request(choice[1], choice[0], self.round, self.round)

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 
-from controllers.messages import NONE, Message
+from controllers.messages import NONE, Key, Message
 from controllers.readings import Readings
 from controllers.shapes import loose, slot_point
 from controllers.slots import ZERO, theta_from, turn
@@ -32,6 +32,10 @@ class Trees:
         for c in self.children:
             if msgs[c].sub_max > best:
                 best = msgs[c].sub_max
+        below = self._grandchildren(msgs) if self.slots else {}
+        for b in below.values():
+            if b > best:
+                best = b
         self.sub_max = best
         if self.parent == NONE:
             self.gmax = self.sub_max
@@ -47,9 +51,25 @@ class Trees:
         self.fparent = NONE
         if self.on_path and self.key != self.gmax:
             for c in self.children:
-                if msgs[c].sub_max == self.gmax:
+                if msgs[c].sub_max == self.gmax or below.get(c) == self.gmax:
                     self.fparent = c
                     break
+
+    def _grandchildren(self, msgs: dict[int, Message]) -> dict[int, Key]:
+        """The largest subtree maximum below each child, from the robots heard this round
+        that name the child as parent. When my path child takes its sibling as parent (an
+        insertion), the sibling's word that the max is below it is a round behind: without
+        this, I left the path for that round, and so did every robot above me, a round
+        later each, and their own insertions failed (7 in 8 at 250 robots)."""
+        kids = set(self.children)
+        out: dict[int, Key] = {}
+        now = self.round
+        for sn, m in msgs.items():
+            if m.parent in kids and m.root == self.root and self.heard[sn][1] == now:
+                b = out.get(m.parent)
+                if b is None or m.sub_max > b:
+                    out[m.parent] = m.sub_max
+        return out
 
     def _count(self, msgs: dict[int, Message]) -> None:
         """Robots in the tree: a convergecast of subtree sizes, which the root takes as the
