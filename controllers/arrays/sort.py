@@ -377,7 +377,7 @@ def feedback(me, H, ht, P, mep: int) -> None:
             nk += 1
             if key_lt(sv, ss, m.sub_v, m.sub_s):
                 sv, ss = m.sub_v, m.sub_s
-    if P.slots:  # ``_grandchildren``: heard this round, naming a child as parent
+    if P.shaped:  # ``_grandchildren``: heard this round, naming a child as parent
         for i in range(me.nheard):
             m = H[i]
             if not (ht[i] == me.round and m.epoch == mep and my_root(me, m)):
@@ -405,7 +405,7 @@ def feedback(me, H, ht, P, mep: int) -> None:
             m = H[i]
             if my_child(me, m, mep) and (
                 (m.sub_v == me.gmax_v and m.sub_s == me.gmax_s)
-                or (P.slots and _below(me, H, ht, mep, m.sn))
+                or (P.shaped and _below(me, H, ht, mep, m.sn))
             ):
                 me.fparent = m.sn
                 break
@@ -756,13 +756,14 @@ def handshake(me, H, ht, S, P, mep: int, draws) -> None:
     if switched or me.req or me.acc:
         return
     if P.slots and me.on_path and me.round >= me.quiet_until:
-        # repairs and growth of the path itself come before serving branch robots
+        # repairs of the path itself, and on a shape its growth, come before serving
+        # branch robots
         ops = np.empty(me.nheard + 2, np.int64)
         targets = np.empty(me.nheard + 2, np.int64)
         k = candidates(me, H, ht, S, P, mep, True, ops, targets)
         own = False
         for c in range(k):
-            own = own or ops[c] == DELETE or ops[c] == INSERT
+            own = own or ops[c] == DELETE or (ops[c] == INSERT and P.shaped)
         if own:
             found, op, target = choose(me, H, ht, S, P, mep)
             if found:

@@ -77,12 +77,14 @@ class Operations:
         if switched or self.request is not None or self.accepted is not None:
             return
         if self.slots and self.on_path and self.round >= self.quiet_until:
-            # repairs and growth of the path itself come before serving branch robots: a
-            # path robot kept busy accepting requests never fixes the inversion they all
-            # depend on, nor inserts the robot waiting beside it (at 250 robots, jumps
-            # kept the path robots busy and the path grew a third of a robot a round)
+            # repairs of the path itself come before serving branch robots: a path robot
+            # kept busy accepting requests never fixes the inversion they all depend on.
+            # On a shape, so does its growth: jumps kept the path robots of a 250-robot
+            # spiral busy, and it grew by a third of a robot a round. (On the line, a
+            # path that grows as fast takes in robots still behind an obstacle, hung
+            # across it: 68 of 72 obstacle runs formed, against 71.)
             own = self._candidates(msgs, rd)
-            if any(op in (DELETE, INSERT) for op, _ in own):
+            if any(op == DELETE or (op == INSERT and self.shaped) for op, _ in own):
                 choice = self._choose(msgs, rd)
                 if choice is not None:
                     self.request = _Request(choice[1], choice[0], self.round, self.round)

@@ -32,7 +32,7 @@ class Trees:
         for c in self.children:
             if msgs[c].sub_max > best:
                 best = msgs[c].sub_max
-        below = self._grandchildren(msgs) if self.slots else {}
+        below = self._grandchildren(msgs) if self.shaped else {}
         for b in below.values():
             if b > best:
                 best = b
@@ -60,7 +60,9 @@ class Trees:
         that name the child as parent. When my path child takes its sibling as parent (an
         insertion), the sibling's word that the max is below it is a round behind: without
         this, I left the path for that round, and so did every robot above me, a round
-        later each, and their own insertions failed (7 in 8 at 250 robots)."""
+        later each, and their own insertions failed (7 in 8 at 250 robots). Used on a
+        shape only, where the path's growth is what a large swarm waits for (on the line
+        it sped up insertions that hang the path across an obstacle, ``_handshake``)."""
         kids = set(self.children)
         out: dict[int, Key] = {}
         now = self.round
