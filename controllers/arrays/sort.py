@@ -369,6 +369,12 @@ def feedback(me, H, ht, P, mep: int) -> None:
     me.has_children = False
     kids = np.empty(me.nheard, np.int64)
     nk = 0
+    # ``_grandchildren``: the largest subtree maximum below each child (``below_v[j]``,
+    # ``below_s[j]`` for ``kids[j]``; ``below[j]`` whether any robot named it)
+    nb = me.nheard if P.shaped else 0  # used on a shape only
+    below = np.zeros(nb, np.bool_)
+    below_v = np.zeros(nb)
+    below_s = np.zeros(nb, np.int64)
     for i in range(me.nheard):
         m = H[i]
         if my_child(me, m, mep):
@@ -377,13 +383,19 @@ def feedback(me, H, ht, P, mep: int) -> None:
             nk += 1
             if key_lt(sv, ss, m.sub_v, m.sub_s):
                 sv, ss = m.sub_v, m.sub_s
-    if P.shaped:  # ``_grandchildren``: heard this round, naming a child as parent
+    if P.shaped:  # heard this round, naming a child as parent
         for i in range(me.nheard):
             m = H[i]
             if not (ht[i] == me.round and m.epoch == mep and my_root(me, m)):
                 continue
-            if _names(kids, nk, m.parent) and key_lt(sv, ss, m.sub_v, m.sub_s):
-                sv, ss = m.sub_v, m.sub_s
+            for j in range(nk):
+                if kids[j] != m.parent:
+                    continue
+                if not below[j] or key_lt(below_v[j], below_s[j], m.sub_v, m.sub_s):
+                    below[j], below_v[j], below_s[j] = True, m.sub_v, m.sub_s
+                if key_lt(sv, ss, m.sub_v, m.sub_s):
+                    sv, ss = m.sub_v, m.sub_s
+                break
     me.sub_v, me.sub_s = sv, ss
     if me.parent == NONE:
         me.gmax_v, me.gmax_s = sv, ss
@@ -401,27 +413,17 @@ def feedback(me, H, ht, P, mep: int) -> None:
         count_robots(me, H, mep)
     me.fparent = NONE
     if me.on_path and not (me.key_v == me.gmax_v and me.sn == me.gmax_s):
+        j = 0  # children come in the order ``kids`` holds them
         for i in range(me.nheard):
             m = H[i]
-            if my_child(me, m, mep) and (
-                (m.sub_v == me.gmax_v and m.sub_s == me.gmax_s)
-                or (P.shaped and _below(me, H, ht, mep, m.sn))
-            ):
+            if not my_child(me, m, mep):
+                continue
+            mine = m.sub_v == me.gmax_v and m.sub_s == me.gmax_s
+            via = P.shaped and below[j] and below_v[j] == me.gmax_v and below_s[j] == me.gmax_s
+            j += 1
+            if mine or via:
                 me.fparent = m.sn
                 break
-
-
-@njit(cache=True)
-def _below(me, H, ht, mep: int, child: int) -> bool:
-    """``_grandchildren(msgs).get(child) == self.gmax``."""
-    found, bv, bs = False, 0.0, 0
-    for i in range(me.nheard):
-        m = H[i]
-        if not (ht[i] == me.round and m.epoch == mep and my_root(me, m) and m.parent == child):
-            continue
-        if not found or key_lt(bv, bs, m.sub_v, m.sub_s):
-            found, bv, bs = True, m.sub_v, m.sub_s
-    return found and bv == me.gmax_v and bs == me.gmax_s
 
 
 # -------------------------------------------------------------- operations
