@@ -3,6 +3,8 @@
 import pytest
 from harness import NONE, HandSwarm
 
+from controllers.params import RobotParams
+
 pytestmark = pytest.mark.usefixtures("either_engine")
 
 
@@ -93,3 +95,20 @@ def test_no_operation_without_go():
     sw = HandSwarm({0: (1, a), 1: (5, u), 2: (9, m), 3: (3, s)})
     sw.step()
     assert all(d.goal_step == (0.0, 0.0) for d in sw.decisions.values())
+
+
+def test_an_insertion_on_a_shape_leaves_no_robot_above_it_off_the_path():
+    # path R(0) - Q(1) - A(2) - U(6) - M(9); S(4) a branch child of A: U takes S. The
+    # word that the max is below S comes a round after U's; on the line, A and then Q
+    # each leave the path for a round, and a shape's growth waited on that
+    value = {0: 0, 1: 1, 2: 2, 3: 6, 4: 9, 5: 4}
+    x = {0: 0, 1: 6, 2: 12, 3: 18, 4: 24, 5: 15}
+    sw = HandSwarm(
+        {k: (value[k], (float(x[k]), 0.0)) for k in value},
+        parents={0: NONE, 1: 0, 2: 1, 3: 2, 4: 3, 5: 2},
+        params=RobotParams.of(rule="slots", shape="spiral"),
+    )
+    assert sw.run_until_change() == (3, 2, 5)
+    for _ in range(6):
+        sw.step()
+        assert all(sw.ctrl[k].on_path for k in (0, 1, 2, 3, 4, 5))
