@@ -12,7 +12,6 @@ from controllers.bug import BoundaryFollower
 from controllers.fgm import FollowTheGap
 from controllers.params import RobotParams
 from controllers.readings import Readings, Segment
-from controllers.shapes import LOOSE, slot_point
 from controllers.sorting import FOLLOW_GIVE, GO_HOLD, TUG_MEMORY, TUG_SLACK
 
 SLOTS = RobotParams.of(rule="slots")
@@ -303,30 +302,3 @@ def test_a_lane_that_brought_me_no_nearer_is_not_taken_again():
     # one that brought me nearer: the side I am on, as ever
     nearer = (goal[0] - 2 * opts.lane_progress, goal[1])
     assert new_lane(nearer) == first
-
-
-def test_a_short_path_on_a_spiral_reaches_out_to_the_slot_of_the_last_robot():
-    # path 0 <- 1 <- 2 (the max), and two children of the min out of everyone else's
-    # reach, not yet inserted: the count is 5, the path 3. The max heads for the last slot
-    # of the spiral of five, not the third; a slot a hop drew the whole tree in round the
-    # min while the path was short
-    value = {0: 0.0, 1: 1.0, 2: 9.0, 3: 2.0, 4: 3.0}
-    at = {0: (0.0, 0.0), 1: (6.0, 0.0), 2: (12.0, 0.0), 3: (-24.0, 0.0), 4: (0.0, -24.0)}
-    sw = HandSwarm(
-        {k: (value[k], at[k]) for k in value},
-        {0: -1, 1: 0, 2: 1, 3: 0, 4: 0},
-        RobotParams.of(rule="slots", shape="spiral"),
-    )
-    for _ in range(60):
-        sw.step()
-    assert all(sw.ctrl[k].on_path for k in (0, 1, 2)) and not sw.ctrl[3].on_path
-    h, sp = sw.ctrl[2].heading, 1.1 * LOOSE["spiral"]
-
-    def toward(rank: int) -> tuple[float, float]:
-        sx, sy = slot_point("spiral", rank, 5, sp)
-        x, y = math.cos(h) * sx - math.sin(h) * sy, math.sin(h) * sx + math.cos(h) * sy
-        return (x - at[2][0], y - at[2][1])
-
-    step = sw.decisions[2].goal_step
-    assert _cos(step, toward(4)) > math.cos(math.radians(3))
-    assert _cos(step, toward(2)) < math.cos(math.radians(10))

@@ -21,7 +21,6 @@ from controllers.arrays.shapes import (
     shape_n,
     shape_slot,
     slot_point,
-    stretch,
     turn,
     wrap,
 )
@@ -318,7 +317,7 @@ def lane_frame(me, P, gx: float, gy: float):
     nx, ny = -ay, ax
     tx, ty = turn(hx, hy, -me.theta)
     mx, my = -tx, -ty
-    along = (j - k) * P.spacing * me.factor * stretch(me, P) + mx * ax + my * ay
+    along = (j - k) * P.spacing * me.factor + mx * ax + my * ay
     out = 0.0
     has_c, cx, cy = centre(P.shape, n, P.spacing)
     if has_c:
@@ -420,7 +419,7 @@ def shape_wait(me, H, S, P, px: float, py: float, d: int, bracketed: bool, below
             return beside_parent(me, H, S, P, px, py)
         tx, ty = turn(nx - hx, ny - hy, -me.theta)
         return beside_gap(px, py, px + tx, py + ty, P.beside)
-    hops = max(1, int(np.rint(P.seek / (P.spacing * me.factor * stretch(me, P)))))
+    hops = max(1, int(np.rint(P.seek / (P.spacing * me.factor))))
     f = d - hops if below else d + hops
     oka, pax, pay = shape_slot(me, P, f - 1)
     okb, pbx, pby = shape_slot(me, P, f + 1)
