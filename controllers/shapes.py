@@ -153,6 +153,18 @@ def slot_point(shape: str, k: int, n: int, spacing: float) -> tuple[float, float
     raise ValueError(f"unknown shape {shape!r}")
 
 
+def slot_at(shape: str, r: float, n: int, spacing: float) -> tuple[float, float]:
+    """The point ``r`` slots along the shape, ``r`` fractional: on the straight between
+    the two slots it falls between."""
+    i = math.floor(r)
+    w = r - i
+    ax, ay = slot_point(shape, i, n, spacing)
+    if w < 1e-12:
+        return (ax, ay)
+    bx, by = slot_point(shape, i + 1, n, spacing)
+    return (ax + w * (bx - ax), ay + w * (by - ay))
+
+
 def slot_points(shape: str, n: int, spacing: float) -> np.ndarray:
     """All ``n`` slots, shape frame, as an (n, 2) array."""
     if shape == "spiral":

@@ -12,6 +12,7 @@ from controllers.bug import BoundaryFollower
 from controllers.fgm import FollowTheGap
 from controllers.params import RobotParams
 from controllers.readings import Readings, Segment
+from controllers.shapes import LOOSE, slot_point
 from controllers.sorting import FOLLOW_GIVE, GO_HOLD, TUG_MEMORY, TUG_SLACK
 
 SLOTS = RobotParams.of(rule="slots")
@@ -222,6 +223,24 @@ def test_a_neighbour_cut_off_from_the_root_is_kept_in_range():
     assert 3 in sw.decisions[1].keep_ids
 
 
+def test_on_a_shape_a_neighbour_is_cut_off_when_it_says_it_is_stale():
+    # the root's seq comes a few hops a round, so the far end of a long path lags by more
+    # than seq_margin; a spiral of 120 once had two robots hold themselves in range of the
+    # max for good. On a shape, only a neighbour that says it is stale is kept
+    robots = {0: (0.0, (0.0, 0.0)), 1: (1.0, (10.0, 0.0)), 2: (2.0, (20.0, 0.0))}
+    robots[3] = (3.0, (12.0, 8.0))
+    sw = HandSwarm(robots, {0: -1, 1: 0, 2: 1, 3: 2}, RobotParams.of(rule="slots", shape="spiral"))
+    for _ in range(30):
+        sw.step()
+    lag = sw.ctrl[1].seq - sw.params.sorting.seq_margin - 1
+    sw.outbox[3] = dataclasses.replace(sw.outbox[3], seq=lag)
+    sw.step()
+    assert 3 not in sw.decisions[1].keep_ids
+    sw.outbox[3] = dataclasses.replace(sw.outbox[3], seq=lag, stale=True)
+    sw.step()
+    assert 3 in sw.decisions[1].keep_ids
+
+
 def _follow(walls: tuple[Segment, ...], aim: tuple[float, float]) -> tuple[float, float]:
     f = BoundaryFollower()
     step = f.step(aim, Readings({}, walls=walls), RobotParams(), tether=True)
@@ -302,3 +321,30 @@ def test_a_lane_that_brought_me_no_nearer_is_not_taken_again():
     # one that brought me nearer: the side I am on, as ever
     nearer = (goal[0] - 2 * opts.lane_progress, goal[1])
     assert new_lane(nearer) == first
+
+
+def test_a_short_path_on_a_spiral_reaches_out_to_the_slot_of_the_last_robot():
+    # path 0 <- 1 <- 2 (the max), and two children of the min out of everyone else's
+    # reach, not yet inserted: the count is 5, the path 3. The max heads for the last slot
+    # of the spiral of five, not the third; a slot a hop drew the whole tree in round the
+    # min while the path was short
+    value = {0: 0.0, 1: 1.0, 2: 9.0, 3: 2.0, 4: 3.0}
+    at = {0: (0.0, 0.0), 1: (6.0, 0.0), 2: (12.0, 0.0), 3: (-24.0, 0.0), 4: (0.0, -24.0)}
+    sw = HandSwarm(
+        {k: (value[k], at[k]) for k in value},
+        {0: -1, 1: 0, 2: 1, 3: 0, 4: 0},
+        RobotParams.of(rule="slots", shape="spiral"),
+    )
+    for _ in range(60):
+        sw.step()
+    assert all(sw.ctrl[k].on_path for k in (0, 1, 2)) and not sw.ctrl[3].on_path
+    h, sp = sw.ctrl[2].heading, 1.1 * LOOSE["spiral"]
+
+    def toward(rank: int) -> tuple[float, float]:
+        sx, sy = slot_point("spiral", rank, 5, sp)
+        x, y = math.cos(h) * sx - math.sin(h) * sy, math.sin(h) * sx + math.cos(h) * sy
+        return (x - at[2][0], y - at[2][1])
+
+    step = sw.decisions[2].goal_step
+    assert _cos(step, toward(4)) > math.cos(math.radians(3))
+    assert _cos(step, toward(2)) < math.cos(math.radians(10))

@@ -164,6 +164,7 @@ STATE = np.dtype(
         ("max_x", np.float64),
         ("max_y", np.float64),
         ("length", np.int64),
+        ("span", np.int64),  # the path's length as I last knew it
         ("has_children", np.bool_),  # at the last convergecast
         # my slot, filtered, and the lane beside the line
         ("has_est", np.bool_),

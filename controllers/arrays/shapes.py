@@ -135,13 +135,35 @@ def shape_n(me) -> int:
 
 
 @njit(cache=True)
+def slot_at(shape: int, r: float, n: int, spacing: float):
+    """``shapes.slot_at``: the point ``r`` slots along the shape, ``r`` fractional."""
+    i = math.floor(r)
+    w = r - i
+    ax, ay = slot_point(shape, i, n, spacing)
+    if w < 1e-12:
+        return ax, ay
+    bx, by = slot_point(shape, i + 1, n, spacing)
+    return ax + w * (bx - ax), ay + w * (by - ay)
+
+
+@njit(cache=True, inline="always")
+def stretch(me, P) -> float:
+    """``_stretch``: slots of the shape per hop of the path."""
+    if P.shape == SPIRAL and me.count > me.span >= 2:
+        return (me.count - 1) / (me.span - 1)
+    return 1.0
+
+
+@njit(cache=True)
 def shape_slot(me, P, k: int):
-    """``_shape_slot``: (found, x, y), slot ``k`` relative to me in the root's frame."""
+    """``_shape_slot``: (found, x, y), the slot of path place ``k`` relative to me in the
+    root's frame."""
     if not me.has_min or not me.has_heading or me.count == 0:
         return False, 0.0, 0.0
     n = shape_n(me)
     spacing = P.spacing * me.factor
-    sx, sy = slot_point(P.shape, max(0, min(k, n - 1)), n, spacing)
+    r = min(max(0.0, k * stretch(me, P)), float(n - 1))
+    sx, sy = slot_at(P.shape, r, n, spacing)
     px, py_ = turn(sx, sy, me.heading)
     return True, me.min_x + px, me.min_y + py_
 

@@ -21,6 +21,7 @@ from controllers.arrays.shapes import (
     shape_n,
     shape_slot,
     slot_point,
+    stretch,
     turn,
     wrap,
 )
@@ -200,6 +201,12 @@ def chain(me, H, ht, S, P) -> None:
                 j = seen_at(me, S, H[z].sn)
                 ex, ey = turn(S[j].x, S[j].y, me.theta)
                 me.has_max, me.max_x, me.max_y = True, ex + H[z].max_x, ey + H[z].max_y
+    if me.length > 0:
+        me.span = me.length
+    elif not me.on_path and me.parent != NONE:
+        pi = fresh(me, H, ht, P, me.parent)
+        if pi >= 0 and H[pi].on_path and H[pi].length > 0:
+            me.span = H[pi].length
     if not P.shaped:
         return
     if me.parent == NONE and not me.has_heading:
@@ -317,7 +324,7 @@ def lane_frame(me, P, gx: float, gy: float):
     nx, ny = -ay, ax
     tx, ty = turn(hx, hy, -me.theta)
     mx, my = -tx, -ty
-    along = (j - k) * P.spacing * me.factor + mx * ax + my * ay
+    along = (j - k) * P.spacing * me.factor * stretch(me, P) + mx * ax + my * ay
     out = 0.0
     has_c, cx, cy = centre(P.shape, n, P.spacing)
     if has_c:
@@ -419,7 +426,7 @@ def shape_wait(me, H, S, P, px: float, py: float, d: int, bracketed: bool, below
             return beside_parent(me, H, S, P, px, py)
         tx, ty = turn(nx - hx, ny - hy, -me.theta)
         return beside_gap(px, py, px + tx, py + ty, P.beside)
-    hops = max(1, int(np.rint(P.seek / (P.spacing * me.factor))))
+    hops = max(1, int(np.rint(P.seek / (P.spacing * me.factor * stretch(me, P)))))
     f = d - hops if below else d + hops
     oka, pax, pay = shape_slot(me, P, f - 1)
     okb, pbx, pby = shape_slot(me, P, f + 1)
@@ -441,7 +448,7 @@ def cut_off(me, H, ht, S, P, ids, n: int, out) -> int:
         m = H[i]
         if ht[i] < me.round - 1 or not m.go or m.epoch != me.epoch or not my_root(me, m):
             continue
-        if m.seq >= lag:
+        if not (m.stale if P.shaped else m.seq < lag):
             continue
         j = seen_at(me, S, m.sn)
         if j < 0:

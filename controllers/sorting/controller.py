@@ -96,6 +96,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.to_min: Vec | None = None
         self.to_max: Vec | None = None
         self.length = 0
+        self.span = 0  # the path's length as I last knew it (``trees._chain``)
         self._goal_est: Vec | None = None  # my slot, filtered over rounds (own frame)
         self._lane_best = math.inf  # nearest I have come to my slot lately
         self._lane_wait = 0  # rounds without getting nearer

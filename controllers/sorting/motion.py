@@ -11,7 +11,7 @@ import math
 from controllers.bug import BEHIND, ray_hits_wall
 from controllers.messages import NONE
 from controllers.readings import Readings, Vec
-from controllers.shapes import centre, closed, outside, slot_point
+from controllers.shapes import centre, closed, outside, slot_at
 from controllers.slots import ZERO, beside_gap, slot, turn
 
 GO_HOLD = 4  # rounds a robot holds still after its tree goes (covers a bus delay of 3)
@@ -91,7 +91,13 @@ class Motion:
         """Neighbours in reach that have heard nothing from the root for ``seq_margin``
         rounds more than I have: their parent is gone, they wait to re-attach, and no
         tree edge keeps them in range of the rest. I keep them in range until they do;
-        otherwise the swarm can walk away from them in the meantime."""
+        otherwise the swarm can walk away from them in the meantime.
+
+        On a shape, a neighbour is cut off when it says so (``stale``: its seq stood
+        still and its parent is silent or stale, ``recovery.py``). The root's seq travels
+        a few hops a round, so the far end of a long path lags its middle by more than
+        ``seq_margin``: in a spiral of 120, two robots held themselves in range of the
+        max, a path robot across an arm from them, and were never inserted."""
         now, lag = self.round, self.seq - self.opts.seq_margin
         reach = self.p.safe_link
         return tuple(
@@ -103,7 +109,7 @@ class Motion:
             and m.go
             and m.epoch == self.epoch
             and m.root == self.root
-            and m.seq < lag
+            and (m.stale if self.shaped else m.seq < lag)
             and math.hypot(*nb[sn]) <= reach
         )
 
@@ -315,7 +321,7 @@ class Motion:
         nx, ny = -ay, ax
         hx, hy = turn(here, -self.theta)  # my nearest slot, relative to me
         mx, my = -hx, -hy  # me, relative to that slot
-        along = (j - k) * self.opts.spacing * self.factor + mx * ax + my * ay
+        along = (j - k) * self.opts.spacing * self.factor * self._stretch + mx * ax + my * ay
         outside = 0.0
         c = centre(self.opts.shape, n, self.opts.spacing)
         if c is not None:
@@ -355,15 +361,30 @@ class Motion:
         """Robots the shape has slots for: the count, or the path if it is longer."""
         return max(self.count, self.length)
 
+    @property
+    def _stretch(self) -> float:
+        """Slots of the shape per hop of the path: on a spiral, a path shorter than the
+        count spreads over the whole spiral of the count, as the line's path spreads over
+        the whole segment from the min to the max. With a slot a hop, a short path drew
+        the swarm's tree in round the min, and the path robots then had to push out
+        through the crowd as the path grew (a 500-robot spiral jammed that way, its path
+        robots tens of units short of their slots). A ring or a square closes once its
+        path reaches round it, shutting in the robots still inside: they keep a slot a
+        hop, and their path grows round the shape from the min."""
+        if self.opts.shape == "spiral" and self.count > self.span >= 2:
+            return (self.count - 1) / (self.span - 1)
+        return 1.0
+
     def _shape_slot(self, k: int) -> Vec | None:
-        """Slot ``k`` of the formation relative to me, in the root's frame: my vector to the
-        min plus the slot, turned by the heading the root gave the shape, and scaled by
+        """The slot of path place ``k`` relative to me, in the root's frame: my vector to
+        the min plus the slot, turned by the heading the root gave the shape, and scaled by
         this round's factor (``trees.close_up``)."""
         if self.to_min is None or self.heading is None or self.count == 0:
             return None
         n = self._shape_n
         spacing = self.opts.spacing * self.factor
-        px, py = turn(slot_point(self.opts.shape, max(0, min(k, n - 1)), n, spacing), self.heading)
+        r = min(max(0.0, k * self._stretch), float(n - 1))
+        px, py = turn(slot_at(self.opts.shape, r, n, spacing), self.heading)
         return (self.to_min[0] + px, self.to_min[1] + py)
 
     def _walled(self, n: Vec, across: float, rd: Readings) -> tuple[bool, bool]:
@@ -425,7 +446,7 @@ class Motion:
             return beside_gap(pp, (pp[0] + tx, pp[1] + ty), self.opts.beside)
         # a few slots on from my parent, toward the robots I must hear to jump on, and
         # beside the shape on my side of it, not in the way of the robots on it
-        hops = max(1, round(self.opts.seek / (self.opts.spacing * self.factor)))
+        hops = max(1, round(self.opts.seek / (self.opts.spacing * self.factor * self._stretch)))
         f = d - hops if self.key < pm.key else d + hops
         a, b = self._shape_slot(f - 1), self._shape_slot(f + 1)
         if a is None or b is None or math.hypot(b[0] - a[0], b[1] - a[1]) < 1e-9:

@@ -236,6 +236,15 @@ class Trees:
                 if z.to_max is not None and th is not None:
                     ex, ey = turn(nb[z.sn], th)
                     self.to_max = (ex + z.to_max[0], ey + z.to_max[1])
+        # the length the path last had, for a spiral's stretch (``motion._stretch``): a
+        # path robot's own, kept through a round its chain is cut (with a slot a hop for
+        # that round, it turned back toward the min), a branch robot's its parent's
+        if self.length > 0:
+            self.span = self.length
+        elif not self.on_path and self.parent != NONE:
+            pm = self._fresh(self.parent)
+            if pm is not None and pm.on_path and pm.length > 0:
+                self.span = pm.length
         if self.shaped and self.parent == NONE and self.heading is None:
             # the shape reaches out toward where the max is when motion starts; the max
             # holds still until it hears this heading, so it is where it was placed. A
