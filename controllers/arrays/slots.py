@@ -201,14 +201,14 @@ def chain(me, H, ht, S, P) -> None:
                 j = seen_at(me, S, H[z].sn)
                 ex, ey = turn(S[j].x, S[j].y, me.theta)
                 me.has_max, me.max_x, me.max_y = True, ex + H[z].max_x, ey + H[z].max_y
+    if not P.shaped:
+        return
     if me.length > 0:
         me.span = me.length
     elif not me.on_path and me.parent != NONE:
         pi = fresh(me, H, ht, P, me.parent)
         if pi >= 0 and H[pi].on_path and H[pi].length > 0:
             me.span = H[pi].length
-    if not P.shaped:
-        return
     if me.parent == NONE and not me.has_heading:
         # the shape reaches out toward where the max is when motion starts; a root elected
         # after a fault keeps the heading of the shape the swarm has been building

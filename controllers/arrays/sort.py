@@ -367,11 +367,11 @@ def count_robots(me, H, mep: int) -> None:
 def feedback(me, H, ht, P, mep: int) -> None:
     sv, ss = me.key_v, me.sn
     me.has_children = False
-    kids = np.empty(me.nheard, np.int64)
-    nk = 0
     # ``_grandchildren``: the largest subtree maximum below each child (``below_v[j]``,
     # ``below_s[j]`` for ``kids[j]``; ``below[j]`` whether any robot named it)
     nb = me.nheard if P.shaped else 0  # used on a shape only
+    kids = np.empty(nb, np.int64)
+    nk = 0
     below = np.zeros(nb, np.bool_)
     below_v = np.zeros(nb)
     below_s = np.zeros(nb, np.int64)
@@ -379,8 +379,9 @@ def feedback(me, H, ht, P, mep: int) -> None:
         m = H[i]
         if my_child(me, m, mep):
             me.has_children = True
-            kids[nk] = m.sn
-            nk += 1
+            if P.shaped:
+                kids[nk] = m.sn
+                nk += 1
             if key_lt(sv, ss, m.sub_v, m.sub_s):
                 sv, ss = m.sub_v, m.sub_s
     if P.shaped:  # heard this round, naming a child as parent

@@ -239,9 +239,9 @@ class Trees:
         # the length the path last had, for a spiral's stretch (``motion._stretch``): a
         # path robot's own, kept through a round its chain is cut (with a slot a hop for
         # that round, it turned back toward the min), a branch robot's its parent's
-        if self.length > 0:
+        if self.shaped and self.length > 0:
             self.span = self.length
-        elif not self.on_path and self.parent != NONE:
+        elif self.shaped and not self.on_path and self.parent != NONE:
             pm = self._fresh(self.parent)
             if pm is not None and pm.on_path and pm.length > 0:
                 self.span = pm.length
