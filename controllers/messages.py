@@ -78,4 +78,4 @@ class Message:
     count: int = 0
     heading: float | None = None
     closing: int = 0  # rounds since the path came to hold every robot, from the root
-    strays: int = 0  # robots in my subtree (me too) farther than STRAY from their slots
+    stray_word: int = 0  # rounds left to the youngest word of a stray at or below me (0: none)

@@ -14,6 +14,7 @@ from controllers.params import RobotParams
 from controllers.readings import Readings, Segment
 from controllers.shapes import LOOSE, slot_point
 from controllers.sorting import FOLLOW_GIVE, GO_HOLD, TUG_MEMORY, TUG_SLACK
+from controllers.sorting.trees import CLOSE_HOLD, STRAY_WORD
 
 SLOTS = RobotParams.of(rule="slots")
 
@@ -239,6 +240,49 @@ def test_on_a_shape_a_neighbour_is_cut_off_when_it_says_it_is_stale():
     sw.outbox[3] = dataclasses.replace(sw.outbox[3], seq=lag, stale=True)
     sw.step()
     assert 3 in sw.decisions[1].keep_ids
+
+
+def _spiral_chain(gap: float) -> HandSwarm:
+    """Path 0 <- 1 <- 2 <- 3 on a spiral, ``gap`` apart in a row and held still, so every
+    robot but the min stays far from its slot: a stray."""
+    robots = {k: (float(k), (gap * k, 0.0)) for k in range(4)}
+    return HandSwarm(
+        robots, {0: -1, 1: 0, 2: 1, 3: 2}, RobotParams.of(rule="slots", shape="spiral")
+    )
+
+
+def test_while_the_root_waits_for_strays_no_robot_down_the_path_starts_to_close():
+    # each robot hears only its path neighbours (20 apart, the radio reaches 25). The root
+    # holds its closing count at CLOSE_HOLD while strays remain; counted on a round a
+    # hop, robot 3 was 3 rounds past the hold and closing while the root waited
+    sw = _spiral_chain(20.0)
+    for _ in range(120):
+        sw.step()
+    assert sw.ctrl[0].count == 4 and sw.ctrl[0].stray_word > 0
+    assert sw.ctrl[0].closing == CLOSE_HOLD
+    assert [sw.ctrl[k].factor for k in range(4)] == [LOOSE["spiral"]] * 4
+
+
+def test_the_root_hears_of_a_stray_from_any_path_robot_farther_down():
+    # the min hears robot 3, three hops down the path, directly (7 apart in a row). Its
+    # child says it knows of no stray, robot 3 that it is one: the min knows of it at
+    # once, not when the word has come up the path a hop a round; and once no robot
+    # says so, the word is gone
+    sw = _spiral_chain(7.0)
+    for _ in range(60):
+        sw.step()
+    assert all(sw.ctrl[k].on_path for k in range(4))
+
+    def say(word_of_3: int) -> None:
+        for k in (1, 2):
+            sw.outbox[k] = dataclasses.replace(sw.outbox[k], stray_word=0)
+        sw.outbox[3] = dataclasses.replace(sw.outbox[3], stray_word=word_of_3)
+        sw.step()
+
+    say(STRAY_WORD)
+    assert sw.ctrl[0].stray_word == STRAY_WORD - 1
+    say(0)
+    assert sw.ctrl[0].stray_word == 0
 
 
 def _follow(walls: tuple[Segment, ...], aim: tuple[float, float]) -> tuple[float, float]:

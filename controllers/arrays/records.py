@@ -69,7 +69,7 @@ MESSAGE = np.dtype(
         ("has_heading", np.bool_),
         ("heading", np.float64),
         ("closing", np.int32),
-        ("strays", np.int32),
+        ("stray_word", np.int32),
     ]
 )
 
@@ -211,7 +211,7 @@ STATE = np.dtype(
         ("size_since", np.int64),
         ("factor", np.float64),
         ("closing", np.int64),
-        ("strays", np.int64),
+        ("stray_word", np.int64),
         ("close_wait", np.int64),
         ("stalled", np.int64),
         ("untugged_until", np.int64),

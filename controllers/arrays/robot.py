@@ -349,7 +349,7 @@ def broadcast(me, P, out) -> None:
     sh = P.shaped
     out.size, out.count = me.size if sh else 0, me.count if sh else 0
     out.has_heading, out.heading = sh and me.has_heading, me.heading
-    out.closing, out.strays = me.closing if sh else 0, me.strays if sh else 0
+    out.closing, out.stray_word = me.closing if sh else 0, me.stray_word if sh else 0
 
 
 @njit(cache=True)

@@ -178,13 +178,13 @@ def chain(me, H, ht, S, P) -> None:
     if fi >= 0:
         me.succ_v, me.succ_s = H[fi].key_v, H[fi].sn
     me.has_min = False
-    closing = me.closing + 1 if me.closing > 0 else 0
+    closing = onward(me.closing)
     if me.parent == NONE:
         me.has_min, me.min_x, me.min_y = True, 0.0, 0.0
     else:
         a, hops = walk(me, H, ht, S, P, me.parent, False)
         if a >= 0:
-            closing = H[a].closing + 1 if H[a].closing > 0 else 0  # its word is a round old
+            closing = onward(H[a].closing)  # its word is a round old
             me.dist = H[a].dist + hops
             if H[a].has_min and me.has_theta:
                 j = seen_at(me, S, H[a].sn)
@@ -218,11 +218,17 @@ def chain(me, H, ht, S, P) -> None:
             me.has_heading, me.heading = True, math.atan2(me.max_y, me.max_x)
     if me.parent == NONE:
         whole = 0 < me.count <= me.length
-        wait = me.strays > 0 and me.closing == CLOSE_HOLD and me.close_wait < CLOSE_PATIENCE
+        wait = me.stray_word > 0 and me.closing == CLOSE_HOLD and me.close_wait < CLOSE_PATIENCE
         me.close_wait = me.close_wait + 1 if whole and wait else 0
         closing = (me.closing if wait else me.closing + 1) if whole else 0
     me.closing = closing
     me.factor = close_up(me, P, closing)
+
+
+@njit(cache=True)
+def onward(closing: int) -> int:
+    """``trees.onward``: the closing count a round on; 0 and ``CLOSE_HOLD`` stay put."""
+    return closing if closing == 0 or closing == CLOSE_HOLD else closing + 1
 
 
 @njit(cache=True)

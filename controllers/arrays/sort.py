@@ -16,7 +16,7 @@ from numba import njit
 from controllers.arrays.pymath import hypot
 from controllers.arrays.shapes import across, wrap
 from controllers.sorting.detour import DETOUR_DONE, DETOUR_ROUNDS
-from controllers.sorting.trees import COUNT_DROP, COUNT_SETTLE, STRAY
+from controllers.sorting.trees import COUNT_DROP, COUNT_SETTLE, STRAY, STRAY_WORD
 
 NONE = -1
 INSERT, DELETE, NAV_MIN, NAV_MAX, JUMP, REATTACH = 1, 2, 3, 4, 5, 6
@@ -325,7 +325,7 @@ def elect(me, H, ht, S, P, mep: int) -> None:
                 kids_complete = False
     me.sub_v, me.sub_s = sv, ss
     if P.shaped:
-        count_robots(me, H, mep)
+        count_robots(me, H, ht, mep)
     aligned = me.has_theta or not P.slots  # slots: frames aligned first
     me.complete = agree and aligned and me.stable >= P.settle_rounds and kids_complete
     if me.parent == NONE and me.complete and heard > 0:
@@ -337,18 +337,23 @@ def elect(me, H, ht, S, P, mep: int) -> None:
 
 # ----------------------------------------------------------- feedback tree
 @njit(cache=True)
-def count_robots(me, H, mep: int) -> None:
+def count_robots(me, H, ht, mep: int) -> None:
     """``_count``: robots in my subtree, the count copied down from the root (which takes
-    a size that stood still long enough), and the strays, path robots far from their
-    slots."""
+    a size that stood still long enough), and the word of strays (path robots far from
+    their slots), the freshest heard this round from my children and the path robots
+    farther down the path, a round older."""
     size = 1
-    strays = 0
-    for i in range(me.nheard):
-        if my_child(me, H[i], mep):
-            size += H[i].size
-            strays += H[i].strays
     far = not me.has_est or hypot(me.est_x, me.est_y) > STRAY
-    me.strays = int(me.on_path and me.parent != NONE and far) + strays
+    word = STRAY_WORD if me.on_path and me.parent != NONE and far else 0
+    for i in range(me.nheard):
+        m = H[i]
+        if my_child(me, m, mep):
+            size += m.size
+        heard_now = m.stray_word > word and m.epoch == mep and my_root(me, m) and ht[i] == me.round
+        below = m.parent == me.sn or (me.on_path and m.on_path and m.dist > me.dist)
+        if heard_now and below:
+            word = m.stray_word - 1
+    me.stray_word = word
     if size != me.size:
         me.size, me.size_since = size, me.round
     if me.parent == NONE:
@@ -411,7 +416,7 @@ def feedback(me, H, ht, P, mep: int) -> None:
             me.dist = H[pi].dist + 1
     me.on_path = me.sub_v == me.gmax_v and me.sub_s == me.gmax_s
     if P.shaped:
-        count_robots(me, H, mep)
+        count_robots(me, H, ht, mep)
     me.fparent = NONE
     if me.on_path and not (me.key_v == me.gmax_v and me.sn == me.gmax_s):
         j = 0  # children come in the order ``kids`` holds them

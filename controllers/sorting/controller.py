@@ -136,7 +136,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self._size_since = 0  # the round the root's subtree size last changed
         self.factor = 1.0  # on the shape's spacing this round (trees.close_up)
         self.closing = 0  # rounds since the path came to hold every robot (0: it does not)
-        self.strays = 0  # robots in my subtree far from their slots (a convergecast)
+        self.stray_word = 0  # rounds left to the word of a stray at or below me (trees._count)
         self._close_wait = 0  # the root: rounds in a row the closing has waited for strays
         self._stalled = 0  # rounds in a row I followed a tugger without moving (shapes)
         self._untugged_until = 0  # till this round I go my own way, tugged or not
@@ -284,5 +284,5 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
             count=self.count if self.shaped else 0,
             heading=self.heading if self.shaped else None,
             closing=self.closing if self.shaped else 0,
-            strays=self.strays if self.shaped else 0,
+            stray_word=self.stray_word if self.shaped else 0,
         )

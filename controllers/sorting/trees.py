@@ -17,7 +17,18 @@ COUNT_DROP = 100  # rounds it stands still before a smaller size is the count
 CLOSE_HOLD = 20  # rounds a whole path stays loose: the last robot in makes room for itself
 CLOSE_PACE = 0.5  # of a robot's speed: how fast the outermost slot moves as a shape closes
 STRAY = 2.0  # a path robot farther than this from its slot holds a spiral's closing up
+STRAY_WORD = 40  # rounds the word of a stray lives as it is passed up the path
 CLOSE_PATIENCE = 200  # rounds in a row the closing waits for strays before it goes on
+
+
+def onward(closing: int) -> int:
+    """The closing count a round on, from a count heard (or kept) a round ago: 0 stays 0
+    (the path is not whole), and ``CLOSE_HOLD`` stays put, since the root holds the count
+    there while it waits for strays. Were it counted on, a robot ``j`` jumps down the
+    chain would count ``j`` rounds past the hold, and the outer arms closed while the
+    root waited: their slots swept in across the inner arms' (spiral-500 ended with 19
+    robots shut outside the spiral)."""
+    return closing if closing in (0, CLOSE_HOLD) else closing + 1
 
 
 class Trees:
@@ -77,12 +88,26 @@ class Trees:
         """Robots in the tree: a convergecast of subtree sizes, which the root takes as the
         count once its own size has stood still for ``COUNT_SETTLE`` rounds (while a robot
         changes parent, the old and the new parent may both count it, or neither), and
-        which every robot copies from its parent. Alongside it, the count of strays: path
-        robots more than ``STRAY`` from their slots, which a spiral waits for."""
+        which every robot copies from its parent. Alongside it, the word of strays (path
+        robots more than ``STRAY`` from their slots, which a spiral waits for): a stray
+        says ``STRAY_WORD``, and every robot passes on the freshest word it heard this
+        round from its children and from the path robots farther down the path, a round
+        older. Summed up the tree, a count of strays took a round a hop each way: from
+        the far end of a 500-robot path, 500 rounds, so the root waited out its patience
+        on strays long since in their slots. A path robot hears robots several hops down
+        the chain and several arms out across a spiral, and a word that ages dies out
+        in ``STRAY_WORD`` rounds once no robot is a stray."""
         size = 1 + sum(msgs[c].size for c in self.children)
         est = self._goal_est
         stray = self.on_path and self.parent != NONE and (est is None or math.hypot(*est) > STRAY)
-        self.strays = int(stray) + sum(msgs[c].strays for c in self.children)
+        word = STRAY_WORD if stray else 0
+        now, root, dist, on = self.round, self.root, self.dist, self.on_path
+        for sn, m in msgs.items():
+            heard_now = m.stray_word > word and m.root == root and self.heard[sn][1] == now
+            below = m.parent == self.sn or (on and m.on_path and m.dist > dist)
+            if heard_now and below:
+                word = m.stray_word - 1
+        self.stray_word = word
         if size != self.size:
             self.size, self._size_since = size, self.round
         if self.parent == NONE:
@@ -213,14 +238,14 @@ class Trees:
         th = self.theta
         self.to_min = None
         # a round without word from up the tree keeps my count of rounds going
-        closing = self.closing + 1 if self.closing > 0 else 0
+        closing = onward(self.closing)
         if self.parent == NONE:
             self.to_min = ZERO
         else:
             up = self._walk(self.parent, False, rd)
             if up is not None:
                 a, hops = up
-                closing = a.closing + 1 if a.closing > 0 else 0  # its word is a round old
+                closing = onward(a.closing)  # its word is a round old
                 self.dist = a.dist + hops
                 if a.to_min is not None and th is not None:
                     ex, ey = turn(nb[a.sn], th)
@@ -259,10 +284,10 @@ class Trees:
             if self.parent == NONE:
                 whole = 0 < self.count <= self.length
                 # a spiral closes round the robots in it: while some are still far from
-                # their slots (the word takes a round a hop), it does not start to close,
-                # for up to ``CLOSE_PATIENCE`` rounds
+                # their slots (``_count``), it does not start to close, for up to
+                # ``CLOSE_PATIENCE`` rounds
                 wait = (
-                    self.strays > 0
+                    self.stray_word > 0
                     and self.closing == CLOSE_HOLD
                     and self._close_wait < CLOSE_PATIENCE
                 )
