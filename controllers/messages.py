@@ -79,3 +79,6 @@ class Message:
     heading: float | None = None
     closing: int = 0  # rounds since the path came to hold every robot, from the root
     stray_word: int = 0  # rounds left to the youngest word of a stray at or below me (0: none)
+    # the largest key on the path from the root down to me (me too; None: not known). A
+    # path robot below a larger key sits behind a descent (``Operations._behind``)
+    top: Key | None = None

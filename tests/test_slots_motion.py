@@ -392,3 +392,42 @@ def test_a_short_path_on_a_spiral_reaches_out_to_the_slot_of_the_last_robot():
     step = sw.decisions[2].goal_step
     assert _cos(step, toward(4)) > math.cos(math.radians(3))
     assert _cos(step, toward(2)) < math.cos(math.radians(10))
+
+
+def _path_keys(sw: HandSwarm) -> list[float]:
+    """Keys from the min to the max along the primary tree, as the robots' parents say."""
+    top = max(sw.ctrl, key=lambda sn: sw.ctrl[sn].key)
+    keys, sn = [], top
+    while sn != -1:
+        keys.append(sw.ctrl[sn].key[0])
+        sn = sw.ctrl[sn].parent
+    return keys[::-1]
+
+
+def test_a_robot_behind_a_descent_is_deleted_rather_than_the_robot_before_it():
+    # on a spiral, the path 0, 5, 8 | 1, 9 (a row, 5 apart: every robot hears every
+    # other). Robot 3 (key 1) is behind the descent from 8: the paper's deletion has it
+    # take robot 1 as parent, so that 8 leaves, and then 5; instead robot 4 takes robot 2,
+    # and 1 leaves the path alone
+    robots = {k: (v, (5.0 * k, 0.0)) for k, v in enumerate([0.0, 5.0, 8.0, 1.0, 9.0])}
+    sw = HandSwarm(
+        robots, {0: -1, 1: 0, 2: 1, 3: 2, 4: 3}, RobotParams.of(rule="slots", shape="spiral")
+    )
+    assert sw.run_until_change(60) == (4, 3, 2)
+    assert _path_keys(sw) == [0.0, 5.0, 8.0, 9.0]
+
+
+def test_no_robot_is_taken_onto_the_path_behind_a_descent():
+    # the path 0, 8 | 1, 9 on a spiral, held still where no robot can take its
+    # grandparent (robot 2 does not hear the min, the max is 24 from robot 1, beyond
+    # the 23.5 a robot switches at), and a branch robot (key 5) hanging from robot 2.
+    # The max may not insert it: it would sit behind 8, one more key for the junction
+    # to delete; the paper's insertion took it in at once
+    robots = {0: (0.0, (0.0, 0.0)), 1: (8.0, (12.0, 0.0)), 2: (1.0, (26.0, 0.0))}
+    robots |= {3: (9.0, (36.0, 0.0)), 4: (5.0, (28.0, 4.0))}
+    shape = RobotParams.of(rule="slots", shape="spiral")
+    sw = HandSwarm(robots, {0: -1, 1: 0, 2: 1, 3: 2, 4: 2}, shape)
+    for _ in range(100):
+        sw.step()
+        assert _path_keys(sw) == [0.0, 8.0, 1.0, 9.0]
+    assert sw.ctrl[4].parent == 2 and not sw.ctrl[4].on_path

@@ -70,6 +70,9 @@ MESSAGE = np.dtype(
         ("heading", np.float64),
         ("closing", np.int32),
         ("stray_word", np.int32),
+        ("has_top", np.bool_),
+        ("top_v", np.float64),
+        ("top_s", np.int32),
     ]
 )
 
@@ -212,6 +215,8 @@ STATE = np.dtype(
         ("factor", np.float64),
         ("closing", np.int64),
         ("stray_word", np.int64),
+        ("top_v", np.float64),  # the largest key from the root down to me (``trees._chain``)
+        ("top_s", np.int64),
         ("close_wait", np.int64),
         ("stalled", np.int64),
         ("untugged_until", np.int64),
@@ -327,6 +332,7 @@ def new_state(sn: int, value: float, params: RobotParams) -> np.ndarray:
     r["go_round"], r["accepted_at"] = -1, -100
     r["sight"] = params.sorting.line_of_sight
     r["troot_v"], r["troot_s"] = v, sn
+    r["top_v"], r["top_s"] = v, sn
     r["probe_to"], r["tug_sn"], r["following"], r["going_round"] = NONE, NONE, NONE, NONE
     r["lane_best"] = r["lane_from"] = np.inf
     r["f_side"], r["f_hit"], r["f_best"], r["f_following"] = 1.0, np.inf, np.inf, NONE
@@ -334,7 +340,12 @@ def new_state(sn: int, value: float, params: RobotParams) -> np.ndarray:
     return row
 
 
-KEYS = {"root": "root", "sub_max": "sub", "gmax": "gmax"}  # key-valued fields: *_v, *_s
+KEYS = {
+    "root": "root",
+    "sub_max": "sub",
+    "gmax": "gmax",
+    "top": "top",
+}  # key-valued fields: *_v, *_s
 # the slots rule's optional fields, under the object controller's names: (flag, fields)
 OPTIONAL = {
     "theta": ("has_theta", ("theta",)),
@@ -345,6 +356,7 @@ OPTIONAL = {
     "_goal_est": ("has_est", ("est_x", "est_y")),
     "heading": ("has_heading", ("heading",)),
     "kept_heading": ("has_kept", ("kept_heading",)),
+    "top": ("has_top", ("top_v", "top_s")),
 }
 
 

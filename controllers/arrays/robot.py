@@ -350,6 +350,7 @@ def broadcast(me, P, out) -> None:
     out.size, out.count = me.size if sh else 0, me.count if sh else 0
     out.has_heading, out.heading = sh and me.has_heading, me.heading
     out.closing, out.stray_word = me.closing if sh else 0, me.stray_word if sh else 0
+    out.has_top, out.top_v, out.top_s = sh, me.top_v, me.top_s
 
 
 @njit(cache=True)

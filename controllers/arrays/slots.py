@@ -141,31 +141,35 @@ def align(me, H, ht, S, P, mep: int) -> None:
 # ------------------------------------------------------- along the tree
 @njit(cache=True)
 def walk(me, H, ht, S, P, first: int, down: bool):
-    """``_walk``: (row of the farthest robot I sense along the tree from ``first``, hops);
-    row -1 when ``first`` is not heard lately or not sensed."""
+    """``_walk``: (row of the farthest robot I sense along the tree from ``first``, hops,
+    the largest key on the way as value and serial); row -1 when ``first`` is not heard
+    lately or not sensed."""
     i = fresh(me, H, ht, P, first)
     if i < 0 or seen_at(me, S, first) < 0:
-        return -1, 0
+        return -1, 0, 0.0, 0
     hops = 1
     visited = np.empty(me.nheard + 2, np.int64)
     visited[0], visited[1] = me.sn, first
     nv = 2
+    tv, ts = H[i].key_v, int(H[i].sn)  # the largest key on the way
     while True:
         m = H[i]
         nxt = m.fparent if down else m.parent
         if nxt == NONE or seen_at(me, S, nxt) < 0:
-            return i, hops
+            return i, hops, tv, ts
         for v in range(nv):
             if visited[v] == nxt:
-                return i, hops
+                return i, hops, tv, ts
         n = fresh(me, H, ht, P, nxt)
         if n < 0 or not H[n].go or (down and not H[n].on_path):
-            return i, hops
+            return i, hops, tv, ts
         if nv == len(visited):
-            return i, hops
+            return i, hops, tv, ts
         visited[nv] = nxt
         nv += 1
         i, hops = n, hops + 1
+        if key_lt(tv, ts, H[n].key_v, H[n].sn):
+            tv, ts = H[n].key_v, int(H[n].sn)
 
 
 @njit(cache=True)
@@ -179,12 +183,18 @@ def chain(me, H, ht, S, P) -> None:
         me.succ_v, me.succ_s = H[fi].key_v, H[fi].sn
     me.has_min = False
     closing = onward(me.closing)
+    me.top_v, me.top_s = me.key_v, me.sn
     if me.parent == NONE:
         me.has_min, me.min_x, me.min_y = True, 0.0, 0.0
     else:
-        a, hops = walk(me, H, ht, S, P, me.parent, False)
+        a, hops, tv, ts = walk(me, H, ht, S, P, me.parent, False)
         if a >= 0:
             closing = onward(H[a].closing)  # its word is a round old
+            if P.shaped and me.on_path:
+                if H[a].has_top and key_lt(tv, ts, H[a].top_v, H[a].top_s):
+                    tv, ts = H[a].top_v, H[a].top_s
+                if key_lt(me.top_v, me.top_s, tv, ts):
+                    me.top_v, me.top_s = tv, ts
             me.dist = H[a].dist + hops
             if H[a].has_min and me.has_theta:
                 j = seen_at(me, S, H[a].sn)
@@ -194,7 +204,7 @@ def chain(me, H, ht, S, P) -> None:
     if me.key_v == me.gmax_v and me.sn == me.gmax_s:
         me.has_max, me.max_x, me.max_y, me.length = True, 0.0, 0.0, me.dist + 1
     elif me.on_path and fi >= 0 and H[fi].parent == me.sn:
-        z, _ = walk(me, H, ht, S, P, me.fparent, True)
+        z, _, _, _ = walk(me, H, ht, S, P, me.fparent, True)
         if z >= 0:
             me.length = H[z].length
             if H[z].has_max and me.has_theta:

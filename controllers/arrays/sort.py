@@ -503,6 +503,8 @@ def jump(me, H, ht, S, P, mep: int, pi: int) -> int:
             continue
         if m.succ and key_lt(m.succ_v, m.succ_s, m.key_v, m.sn):
             continue  # about to be repaired
+        if behind(m):
+            continue  # behind a descent: to leave, not to grow
         if not in_reach(me, H, S, P, m.sn, True, True):
             continue
         if is_above_of(me, H, ht, P, me.sn, m.parent):
@@ -518,6 +520,7 @@ def jump(me, H, ht, S, P, mep: int, pi: int) -> int:
         return NONE
     b = H[best]
     parent_ok = pi >= 0 and H[pi].on_path and key_lt(H[pi].key_v, H[pi].sn, me.key_v, me.sn)
+    parent_ok = parent_ok and not behind(H[pi])
     if parent_ok and not key_lt(H[pi].key_v, H[pi].sn, b.key_v, b.sn):
         return NONE  # my parent is already the nearest below me that I can reach
     if parent_ok and H[pi].succ and key_lt(me.key_v, me.sn, H[pi].succ_v, H[pi].succ_s):
@@ -567,6 +570,28 @@ def reattach(me, H, ht, S, P, mep: int) -> int:
 
 
 @njit(cache=True)
+def behind(m) -> bool:
+    """``operations._behind`` for a message: a path robot below a larger key."""
+    return m.has_top and key_lt(m.key_v, m.sn, m.top_v, m.top_s)
+
+
+@njit(cache=True)
+def gives_way(me, H, ht, S, P, gi: int) -> bool:
+    """``_yield``: on a shape, my parent and its parent (row ``gi``) both above me, I
+    leave my parent's deletion to my path successor, which deletes me instead."""
+    if not P.shaped or not key_lt(me.key_v, me.sn, H[gi].key_v, H[gi].sn):
+        return False
+    if me.fparent == NONE:
+        return False
+    fi = fresh(me, H, ht, P, me.fparent)
+    jp, jc = seen_at(me, S, me.parent), seen_at(me, S, me.fparent)
+    if fi < 0 or not H[fi].on_path or jp < 0 or jc < 0:
+        return False
+    gap = hypot(S[jp].x - S[jc].x, S[jp].y - S[jc].y)
+    return gap + 2 * P.speed <= P.safe_link
+
+
+@njit(cache=True)
 def detour_done(me) -> bool:
     return me.has_est and hypot(me.est_x, me.est_y) < DETOUR_DONE
 
@@ -599,10 +624,11 @@ def candidates(me, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
     grand_ok = gi >= 0 and H[gi].on_path and in_reach(me, H, S, P, H[gi].sn, strict, True)
     if me.on_path:
         wrong = key_lt(pv, ps, H[gi].key_v, H[gi].sn) if gi >= 0 else False
-        if grand_ok and (wrong or key_lt(me.key_v, me.sn, pv, ps) or H[pi].leaving):
+        above = key_lt(me.key_v, me.sn, pv, ps) and not (gi >= 0 and gives_way(me, H, ht, S, P, gi))
+        if grand_ok and (wrong or H[pi].leaving or above):
             ops[k], targets[k] = DELETE, H[gi].sn
             k += 1
-        # insertions, largest key first
+        # insertions, largest key first; none that would sit behind a descent
         last_v, last_s = np.inf, 0
         while True:
             bi = -1
@@ -613,6 +639,8 @@ def candidates(me, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
                 if not my_root(me, s) or s.on_path:
                     continue
                 if not (key_lt(pv, ps, s.key_v, s.sn) and key_lt(s.key_v, s.sn, me.key_v, me.sn)):
+                    continue
+                if H[pi].has_top and key_lt(s.key_v, s.sn, H[pi].top_v, H[pi].top_s):
                     continue
                 if not key_lt(s.key_v, s.sn, last_v, last_s) and last_v != np.inf:
                     continue
@@ -676,7 +704,23 @@ def choose(me, H, ht, S, P, mep: int):
     k = candidates(me, H, ht, S, P, mep, False, ops, targets)
     if k > 0:
         me.approach = targets[0]
+    elif at_descent(me, H, ht, S, P):
+        me.approach = me.parent
     return False, 0, NONE
+
+
+@njit(cache=True)
+def at_descent(me, H, ht, S, P) -> bool:
+    """``_at_descent``: on a shape, a path robot below its parent, or after a parent behind
+    a descent, closes in on its parent, so that the junction's deletions are in reach."""
+    if not (P.shaped and me.on_path) or me.parent == NONE:
+        return False
+    pi = fresh(me, H, ht, P, me.parent)
+    j = seen_at(me, S, me.parent)
+    if pi < 0 or not H[pi].on_path or j < 0:
+        return False
+    at = key_lt(me.key_v, me.sn, H[pi].key_v, H[pi].sn) or behind(H[pi])
+    return at and hypot(S[j].x, S[j].y) > P.safe_link / 3
 
 
 @njit(cache=True)
@@ -691,6 +735,7 @@ def valid(me, H, ht, S, P, mep: int, op: int, target: int) -> bool:
             and i >= 0
             and H[i].on_path
             and key_lt(H[i].key_v, H[i].sn, me.key_v, me.sn)
+            and not behind(H[i])
             and in_reach(me, H, S, P, target, True, False)
             and not is_above_of(me, H, ht, P, me.sn, H[i].parent)
         )
@@ -720,6 +765,7 @@ def can_accept(me, H, ht, S, P, mep: int, i: int) -> bool:
     if op == JUMP:
         return (
             me.on_path
+            and not key_lt(me.key_v, me.sn, me.top_v, me.top_s)
             and not m.on_path
             and key_lt(m.sub_v, m.sub_s, me.gmax_v, me.gmax_s)
             and key_lt(me.key_v, me.sn, m.key_v, m.sn)

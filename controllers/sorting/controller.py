@@ -97,6 +97,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.to_max: Vec | None = None
         self.length = 0
         self.span = 0  # the path's length as I last knew it (``trees._chain``)
+        self.top: Key = self.key  # the largest key from the root down to me (``trees._chain``)
         self._goal_est: Vec | None = None  # my slot, filtered over rounds (own frame)
         self._lane_best = math.inf  # nearest I have come to my slot lately
         self._lane_wait = 0  # rounds without getting nearer
@@ -285,4 +286,5 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
             heading=self.heading if self.shaped else None,
             closing=self.closing if self.shaped else 0,
             stray_word=self.stray_word if self.shaped else 0,
+            top=self.top if self.shaped else None,
         )

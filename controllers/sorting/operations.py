@@ -163,9 +163,17 @@ class Operations:
             if sn != self.sn and m.parent == self.parent and m.go and m.root == self.root
         ]
         if self.on_path:
-            if grand_ok and (gm.key > pm.key or pm.key > self.key or pm.leaving):
+            wrong = gm is not None and gm.key > pm.key
+            if grand_ok and (
+                wrong or pm.leaving or (pm.key > self.key and not self._yield(gm, rd))
+            ):
                 out.append((DELETE, gm.sn))
-            ins = [s for s in siblings if not s.on_path and pm.key < s.key < self.key]
+            # none that would sit behind a descent: the path there is to go, not to grow
+            ins = [
+                s
+                for s in siblings
+                if not s.on_path and pm.key < s.key < self.key and not _behind(pm.top, s.key)
+            ]
             for s in sorted(ins, key=lambda m: m.key, reverse=True):
                 if self._in_reach(s.sn, rd, strict, True):
                     out.append((INSERT, s.sn))
@@ -192,7 +200,24 @@ class Operations:
         wanted = self._candidates(msgs, rd, strict=False)
         if wanted:
             self.approach = wanted[0][1]
+        elif self._at_descent(rd):
+            self.approach = self.parent
         return None
+
+    def _at_descent(self, rd: Readings) -> bool:
+        """On a shape, a path robot at a descent (below its parent, or after a parent that
+        is behind one) closes in on its parent: the path spread over a spiral puts two
+        hops 30 apart, beyond the reach of a switch, so no robot at the junction could take
+        its grandparent, and a descent left by the first tree stayed for 900 rounds
+        (spiral-1000 seed 0). Closed in, the junction's deletions go ahead."""
+        if not (self.shaped and self.on_path) or self.parent == NONE:
+            return False
+        pm = self._fresh(self.parent)
+        rel = rd.neighbours.get(self.parent)
+        if pm is None or not pm.on_path or rel is None:
+            return False
+        at = self.key < pm.key or _behind(pm.top, pm.key)
+        return at and math.hypot(*rel) > self.p.safe_link / 3
 
     def _blocked(self, msgs: dict[int, Message], rd: Readings) -> tuple[int, int] | None:
         """An operation held up only by the line-of-sight rule goes ahead after
@@ -220,6 +245,7 @@ class Operations:
                 and m is not None
                 and m.on_path
                 and m.key < self.key
+                and not _behind(m.top, m.key)
                 and self._in_reach(target, rd)
                 and self.sn not in self._ancestors(m.parent)
             )
@@ -239,6 +265,7 @@ class Operations:
         if m.request_op == JUMP:  # I am on the path, the requester is not and is above me
             return (
                 self.on_path
+                and not _behind(self.top, self.key)
                 and not m.on_path
                 and m.sub_max < self.gmax
                 and self.key < m.key
@@ -281,6 +308,7 @@ class Operations:
                 or sn == self.parent
                 or m.requesting
                 or (m.succ_key is not None and m.succ_key < m.key)  # about to be repaired
+                or _behind(m.top, m.key)  # behind a descent: to leave, not to grow
                 or not self._in_reach(sn, rd, True, True)
                 or self.sn in self._ancestors(m.parent)
             ):
@@ -293,12 +321,32 @@ class Operations:
         best = bracket or best
         if best is None:
             return None
-        parent_ok = pm is not None and pm.on_path and pm.key < self.key
+        parent_ok = (
+            pm is not None and pm.on_path and pm.key < self.key and not _behind(pm.top, pm.key)
+        )
         if parent_ok and best.key <= pm.key:
             return None  # my parent is already the nearest below me that I can reach
         if parent_ok and pm.succ_key is not None and self.key < pm.succ_key:
             return None  # I am where I belong: between my parent and its successor
         return best.sn
+
+    def _yield(self, gm: Message, rd: Readings) -> bool:
+        """On a shape, I leave the deletion of my parent to my path successor, which then
+        deletes me, when my parent and its parent are both above me: I am the head of a
+        stretch behind a descent (or a lone dip), and taking my grandparent would repair
+        nothing. The paper's deletion ate such a junction from the other side, one robot
+        of the part before it every few rounds, while insertions on both sides grew the
+        keys they share: on spiral-1000 seed 0 a descent from 868 to 441 left by the first
+        tree lasted from round 65 to past 3,000. Only while my successor can take my
+        parent (both within reach of each other as I sense them)."""
+        if not self.shaped or not self.key < gm.key or self.fparent == NONE:
+            return False
+        nb = rd.neighbours
+        fm = self._fresh(self.fparent)
+        if fm is None or not fm.on_path or self.parent not in nb or self.fparent not in nb:
+            return False
+        (px, py), (cx, cy) = nb[self.parent], nb[self.fparent]
+        return math.hypot(px - cx, py - cy) + 2 * self.hw.speed <= self.p.safe_link
 
     def _reattach(self, msgs: dict[int, Message], rd: Readings) -> int | None:
         """The max holds still (SPEC §4.3); when it holds its parent back, it takes the
@@ -345,3 +393,13 @@ class Operations:
             if best is None or d < best[0]:
                 best = (d, sn)
         return best[1] if best is not None else None
+
+
+def _behind(top, key) -> bool:
+    """Whether ``key`` sits behind a descent just below a path robot whose ``top`` (the
+    largest key from the root down to it; None: not known) is larger. On a shape, no one
+    is taken onto the path there, and no one jumps to a path robot behind one: a descent
+    left by the first tree stayed put while the path on both sides of it filled in the
+    keys between, and each key on both sides was one more deletion, in series, at the
+    junction (spiral-1000 seed 0: hundreds)."""
+    return top is not None and key < top

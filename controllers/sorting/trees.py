@@ -206,26 +206,27 @@ class Trees:
                 self.probe_at = rd.neighbours[self.probe_to]
         self._last_nb = dict(rd.neighbours)
 
-    def _walk(self, first: int, down: bool, rd: Readings) -> tuple[Message, int] | None:
+    def _walk(self, first: int, down: bool, rd: Readings) -> tuple[Message, int, Key] | None:
         """The farthest robot I sense along the tree from ``first`` (my parent, or my path
         successor with ``down``), following the parent (successor) pointers of the
-        messages I heard, and its hop count from me: rank, length and the vectors to the
-        ends then travel many hops a round, not one, and cross fewer noisy hops."""
+        messages I heard, its hop count from me, and the largest key on the way: rank,
+        length and the vectors to the ends then travel many hops a round, not one, and
+        cross fewer noisy hops."""
         nb = rd.neighbours
         fresh = self._fresh_msgs()
         m = fresh.get(first)
         if m is None or first not in nb:
             return None
-        hops, seen = 1, {self.sn, first}
+        hops, seen, top = 1, {self.sn, first}, m.key
         while True:
             nxt = m.fparent if down else m.parent
             if nxt == NONE or nxt in seen or nxt not in nb:
-                return m, hops
+                return m, hops, top
             n = fresh.get(nxt)
             if n is None or not n.go or (down and not n.on_path):
-                return m, hops
+                return m, hops, top
             seen.add(nxt)
-            m, hops = n, hops + 1
+            m, hops, top = n, hops + 1, max(top, n.key)
 
     def _chain(self, msgs: dict[int, Message], rd: Readings) -> None:
         """Rank, path length and vectors to both ends in the root's frame, from the
@@ -239,13 +240,16 @@ class Trees:
         self.to_min = None
         # a round without word from up the tree keeps my count of rounds going
         closing = onward(self.closing)
+        self.top = self.key
         if self.parent == NONE:
             self.to_min = ZERO
         else:
             up = self._walk(self.parent, False, rd)
             if up is not None:
-                a, hops = up
+                a, hops, top = up
                 closing = onward(a.closing)  # its word is a round old
+                if self.shaped and self.on_path:
+                    self.top = max(self.key, top, a.top or top)
                 self.dist = a.dist + hops
                 if a.to_min is not None and th is not None:
                     ex, ey = turn(nb[a.sn], th)
@@ -256,7 +260,7 @@ class Trees:
         elif self.on_path and fm is not None and fm.parent == self.sn:
             down = self._walk(self.fparent, True, rd)
             if down is not None:
-                z, _ = down
+                z, _, _ = down
                 self.length = z.length
                 if z.to_max is not None and th is not None:
                     ex, ey = turn(nb[z.sn], th)
