@@ -6,6 +6,7 @@ import dataclasses
 import math
 
 import numpy as np
+import pytest
 from harness import HandSwarm
 
 from controllers.bug import BoundaryFollower
@@ -431,3 +432,16 @@ def test_no_robot_is_taken_onto_the_path_behind_a_descent():
         sw.step()
         assert _path_keys(sw) == [0.0, 8.0, 1.0, 9.0]
     assert sw.ctrl[4].parent == 2 and not sw.ctrl[4].on_path
+
+
+def test_a_path_robot_below_its_parent_closes_in_on_it():
+    # the same path 0, 8 | 1, 9 held still: robot 2 (key 1) is below its parent, 14 away,
+    # and hears no grandparent to take. It heads straight for its parent, not for its
+    # slot, so that the junction's deletions come within reach
+    robots = {0: (0.0, (0.0, 0.0)), 1: (8.0, (12.0, 0.0)), 2: (1.0, (26.0, 0.0))}
+    robots |= {3: (9.0, (36.0, 0.0))}
+    sw = HandSwarm(robots, {0: -1, 1: 0, 2: 1, 3: 2}, RobotParams.of(rule="slots", shape="spiral"))
+    for _ in range(30):
+        sw.step()
+    gx, gy = sw.decisions[2].goal_step
+    assert gx == pytest.approx(-sw.params.hardware.speed) and gy == pytest.approx(0.0)

@@ -18,6 +18,7 @@ from controllers.messages import (
     NONE,
     REATTACH,
     SIBLING_OPS,
+    Key,
     Message,
 )
 from controllers.readings import Readings, Vec
@@ -395,7 +396,7 @@ class Operations:
         return best[1] if best is not None else None
 
 
-def _behind(top, key) -> bool:
+def _behind(top: Key | None, key: Key) -> bool:
     """Whether ``key`` sits behind a descent just below a path robot whose ``top`` (the
     largest key from the root down to it; None: not known) is larger. On a shape, no one
     is taken onto the path there, and no one jumps to a path robot behind one: a descent
