@@ -624,8 +624,8 @@ def candidates(me, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
     grand_ok = gi >= 0 and H[gi].on_path and in_reach(me, H, S, P, H[gi].sn, strict, True)
     if me.on_path:
         wrong = key_lt(pv, ps, H[gi].key_v, H[gi].sn) if gi >= 0 else False
-        above = key_lt(me.key_v, me.sn, pv, ps) and not (gi >= 0 and gives_way(me, H, ht, S, P, gi))
-        if grand_ok and (wrong or H[pi].leaving or above):
+        above = key_lt(me.key_v, me.sn, pv, ps)  # my parent above me: unless I give way
+        if grand_ok and (wrong or H[pi].leaving or (above and not gives_way(me, H, ht, S, P, gi))):
             ops[k], targets[k] = DELETE, H[gi].sn
             k += 1
         # insertions, largest key first; none that would sit behind a descent

@@ -249,7 +249,7 @@ class Trees:
                 a, hops, top = up
                 closing = onward(a.closing)  # its word is a round old
                 if self.shaped and self.on_path:
-                    self.top = max(self.key, top, a.top or top)
+                    self.top = max(self.key, top, a.top if a.top is not None else top)
                 self.dist = a.dist + hops
                 if a.to_min is not None and th is not None:
                     ex, ey = turn(nb[a.sn], th)
