@@ -10,6 +10,8 @@ from hypothesis import strategies as st
 
 from controllers.arrays.avoid import follow_the_gap, limit_step, obstacles, pull_back
 from controllers.arrays.pymath import hypot
+from controllers.arrays.records import MESSAGE, SEEN
+from controllers.arrays.sort import index, lookup
 from controllers.connectivity import limit_step as py_limit_step
 from controllers.connectivity import pull_back as py_pull_back
 from controllers.fgm import FollowTheGap
@@ -64,3 +66,23 @@ def test_link_guard_keeps_the_same_part_of_a_step(step, kept):
     back = py_pull_back(kept, 4.0, 1.0)
     got = pull_back(arr, 4.0, 1.0)
     assert (got[1], got[2]) == back if back is not None else not got[0]
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    sns=st.lists(st.integers(0, 2**31 - 1) | st.integers(0, 40), max_size=80),
+    asked=st.lists(st.integers(-1, 2**31 - 1) | st.integers(0, 40), max_size=40),
+    dtype=st.sampled_from([MESSAGE, SEEN]),
+)
+def test_the_hash_index_finds_what_a_scan_finds(sns, asked, dtype):
+    """``sort.index`` / ``lookup`` stand for a scan of a robot's table: the first row with
+    the serial number asked for, -1 if none; duplicates and the rows past ``n`` (room the
+    table has not filled) included."""
+    table = np.zeros(len(sns) + 5, dtype)
+    table["sn"][: len(sns)] = sns
+    table["sn"][len(sns) :] = asked[0] if asked else 7
+    n = len(sns)
+    index(table, n)
+    for sn in asked + sns:
+        want = next((i for i, s in enumerate(sns) if s == sn), -1)
+        assert lookup(table, n, sn) == want

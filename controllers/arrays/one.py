@@ -31,7 +31,7 @@ from controllers.sorting.controller import Decision
 # the optional fields a ``Message`` has: the record's flag, and its value fields
 OPTIONAL = {k: v for k, v in records.OPTIONAL.items() if v[0] in MESSAGE.names}
 _KEYED = ("key_v", "root_v", "root_s", "sub_v", "sub_s", "gmax_v", "gmax_s")
-_RECORD_ONLY = {f for flag, fields in OPTIONAL.values() for f in (flag, *fields)} | {"ntug"}
+_RECORD_ONLY = {f for flag, fields in OPTIONAL.values() for f in (flag, *fields)} | {"ntug", "ix"}
 
 
 def to_record(m: Message) -> np.void:

@@ -73,6 +73,8 @@ MESSAGE = np.dtype(
         ("has_top", np.bool_),
         ("top_v", np.float64),
         ("top_s", np.int32),
+        # not sent: where a receiver files the record in its own heard table (``sort.index``)
+        ("ix", np.int32, (2,)),
     ]
 )
 
@@ -88,6 +90,7 @@ SEEN = np.dtype(
         ("lx", np.float64),
         ("ly", np.float64),
         ("lr", np.int32),
+        ("ix", np.int32, (2,)),  # the table's hash index (``sort.index``)
     ]
 )
 

@@ -29,6 +29,7 @@ from controllers.arrays.sort import (
     fresh,
     freshness,
     handshake,
+    index,
     restart,
     seen_at,
 )
@@ -58,6 +59,7 @@ def _recall(me, S, P, nb_sn, nb_xy, at) -> None:
                 S[kept] = S[j]
             kept += 1
     me.nseen = kept
+    index(S, kept)
 
 
 @njit(cache=True)
@@ -79,6 +81,7 @@ def _hear(me, H, ht, P, inbox, at) -> None:
                     ht[kept] = ht[i]
                 kept += 1
         me.nheard = kept
+    index(H, me.nheard)
 
 
 # ----------------------------------------------------------------- motion

@@ -40,13 +40,50 @@ def my_child(me, m, mep: int) -> bool:
 
 
 # ------------------------------------------------------------------ lookups
+@njit(cache=True, inline="always")
+def _home(sn: int, size: int) -> int:
+    return (np.int64(sn) * 2654435761) % size
+
+
+@njit(cache=True)
+def index(T, n: int) -> None:
+    """Rebuild the hash index of the first ``n`` rows of a table of records keyed by
+    ``sn`` (my heard messages or my neighbours' places): open addressing over ``2n``
+    slots, two in each row's ``ix`` field, each holding a row number. A robot in a crowd
+    remembers a couple of hundred senders and looks them up dozens of times a round; a
+    scan took most of a round. Rows are inserted in order, so a lookup meets the first
+    row with an ``sn`` first, as the scan did."""
+    for i in range(n):
+        T[i].ix[0] = T[i].ix[1] = -1
+    size = 2 * n
+    for i in range(n):
+        h = _home(T[i].sn, size)
+        while T[h >> 1].ix[h & 1] >= 0:
+            h = h + 1 if h + 1 < size else 0
+        T[h >> 1].ix[h & 1] = i
+
+
+@njit(cache=True, inline="always")
+def lookup(T, n: int, sn: int) -> int:
+    """The row of ``sn`` among the first ``n`` rows of an ``index``-ed table, -1 if none."""
+    if n == 0:
+        return -1
+    size = 2 * n
+    h = _home(sn, size)
+    while True:
+        i = T[h >> 1].ix[h & 1]
+        if i < 0:
+            return -1
+        if T[i].sn == sn:
+            return i
+        h = h + 1 if h + 1 < size else 0
+
+
 @njit(cache=True)
 def find(H, n: int, sn: int) -> int:
-    """Index of ``sn``'s message in my memory, -1 if I have none."""
-    for i in range(n):
-        if H[i].sn == sn:
-            return i
-    return -1
+    """Index of ``sn``'s message in my memory, -1 if I have none (``n``: ``me.nheard``,
+    the rows the index was built over)."""
+    return lookup(H, n, sn)
 
 
 @njit(cache=True)
@@ -76,10 +113,7 @@ def seen_at(me, S, sn: int) -> int:
     """Index of ``sn`` among the neighbours I know the place of (recalled), -1 if not."""
     if sn == NONE:
         return -1
-    for i in range(me.nseen):
-        if S[i].sn == sn:
-            return i
-    return -1
+    return lookup(S, me.nseen, sn)
 
 
 @njit(cache=True)
