@@ -15,7 +15,7 @@ from controllers.params import RobotParams
 from controllers.readings import Readings, Segment
 from controllers.shapes import LOOSE, slot_point
 from controllers.sorting import FOLLOW_GIVE, GO_HOLD, TUG_MEMORY, TUG_SLACK
-from controllers.sorting.trees import CLOSE_HOLD, STRAY_WORD
+from controllers.sorting.trees import CLOSE_HOLD, STRAY, STRAY_STUCK, STRAY_WORD
 
 SLOTS = RobotParams.of(rule="slots")
 
@@ -252,16 +252,58 @@ def _spiral_chain(gap: float) -> HandSwarm:
     )
 
 
+def _until_the_hold(sw: HandSwarm, step=lambda: None) -> None:
+    for _ in range(100):
+        sw.step()
+        step()
+        if sw.ctrl[0].closing == CLOSE_HOLD:
+            return
+    raise AssertionError("the root never held its closing count")
+
+
 def test_while_the_root_waits_for_strays_no_robot_down_the_path_starts_to_close():
     # each robot hears only its path neighbours (20 apart, the radio reaches 25). The root
     # holds its closing count at CLOSE_HOLD while strays remain; counted on a round a
     # hop, robot 3 was 3 rounds past the hold and closing while the root waited
     sw = _spiral_chain(20.0)
-    for _ in range(120):
+    _until_the_hold(sw)
+    for _ in range(20):
         sw.step()
     assert sw.ctrl[0].count == 4 and sw.ctrl[0].stray_word > 0
-    assert sw.ctrl[0].closing == CLOSE_HOLD
+    assert [sw.ctrl[k].closing for k in range(4)] == [CLOSE_HOLD] * 4
     assert [sw.ctrl[k].factor for k in range(4)] == [LOOSE["spiral"]] * 4
+
+
+def test_strays_that_get_no_nearer_their_slots_stop_holding_the_closing_up():
+    # held still, the three strays get no nearer their slots: after STRAY_STUCK rounds
+    # they stop saying so and the word dies out, and the spiral closes. A fixed patience
+    # (200 rounds) closed it round robots still on their way (spiral-1000 seed 9)
+    sw = _spiral_chain(20.0)
+    _until_the_hold(sw)
+    for _ in range(STRAY_STUCK + STRAY_WORD + 10):
+        sw.step()
+    assert sw.ctrl[0].closing > CLOSE_HOLD
+    assert sw.ctrl[3].factor < LOOSE["spiral"]
+
+
+def test_a_stray_on_its_way_to_its_slot_holds_the_closing_up():
+    # robot 3 goes toward its slot at 0.4 a round, the others are held still: it is a
+    # stray that gets nearer, and the root waits for it past the time a stuck one is given
+    sw = _spiral_chain(20.0)
+
+    def walk_3() -> None:
+        est = sw.ctrl[3]._goal_est
+        if est is not None and math.hypot(*est) > 0.4:
+            d, (x, y) = math.hypot(*est), sw.pos[3]
+            sw.pos[3] = (x + est[0] / d * 0.4, y + est[1] / d * 0.4)
+
+    _until_the_hold(sw, walk_3)
+    for _ in range(STRAY_STUCK + STRAY_WORD + 10):
+        sw.step()
+        walk_3()
+    assert math.hypot(*sw.ctrl[3]._goal_est) > STRAY
+    assert sw.ctrl[0].closing == CLOSE_HOLD
+    assert sw.ctrl[3].factor == LOOSE["spiral"]
 
 
 def test_the_root_hears_of_a_stray_from_any_path_robot_farther_down():

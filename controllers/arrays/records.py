@@ -221,6 +221,10 @@ STATE = np.dtype(
         ("top_v", np.float64),  # the largest key from the root down to me (``trees._chain``)
         ("top_s", np.int64),
         ("close_wait", np.int64),
+        ("stray_best", np.float64),  # ``trees._nearing``
+        ("stray_last", np.float64),
+        ("stray_rank", np.int64),
+        ("stray_wait", np.int64),
         ("stalled", np.int64),
         ("untugged_until", np.int64),
         ("fold_best", np.float64),
@@ -340,6 +344,8 @@ def new_state(sn: int, value: float, params: RobotParams) -> np.ndarray:
     r["lane_best"] = r["lane_from"] = np.inf
     r["f_side"], r["f_hit"], r["f_best"], r["f_following"] = 1.0, np.inf, np.inf, NONE
     r["size"], r["factor"], r["fold_best"] = 1, 1.0, np.inf
+    r["stray_best"] = r["stray_last"] = np.inf
+    r["stray_rank"] = NONE
     return row
 
 

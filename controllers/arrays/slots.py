@@ -226,6 +226,7 @@ def chain(me, H, ht, S, P) -> None:
             me.has_heading, me.heading = True, me.kept_heading
         elif me.has_max and hypot(me.max_x, me.max_y) > 1e-9:
             me.has_heading, me.heading = True, math.atan2(me.max_y, me.max_x)
+    nearing(me, P)
     if me.parent == NONE:
         whole = 0 < me.count <= me.length
         wait = me.stray_word > 0 and me.closing == CLOSE_HOLD and me.close_wait < CLOSE_PATIENCE
@@ -233,6 +234,21 @@ def chain(me, H, ht, S, P) -> None:
         closing = (me.closing if wait else me.closing + 1) if whole else 0
     me.closing = closing
     me.factor = close_up(me, P, closing)
+
+
+@njit(cache=True)
+def nearing(me, P) -> None:
+    """``trees._nearing``: the rounds I, on the path, get no nearer my slot."""
+    if not me.on_path or not me.has_est:
+        me.stray_best, me.stray_last, me.stray_wait = math.inf, math.inf, 0
+        return
+    d = hypot(me.est_x, me.est_y)
+    moved = me.dist != me.stray_rank or d - me.stray_last > 2 * P.speed
+    if moved or d < me.stray_best - P.lane_progress:
+        me.stray_best, me.stray_wait, me.stray_rank = d, 0, me.dist
+    else:
+        me.stray_wait += 1
+    me.stray_last = d
 
 
 @njit(cache=True)

@@ -16,7 +16,7 @@ from numba import njit
 from controllers.arrays.pymath import hypot
 from controllers.arrays.shapes import across, wrap
 from controllers.sorting.detour import DETOUR_DONE, DETOUR_ROUNDS
-from controllers.sorting.trees import COUNT_DROP, COUNT_SETTLE, STRAY, STRAY_WORD
+from controllers.sorting.trees import COUNT_DROP, COUNT_SETTLE, STRAY, STRAY_STUCK, STRAY_WORD
 
 NONE = -1
 INSERT, DELETE, NAV_MIN, NAV_MAX, JUMP, REATTACH = 1, 2, 3, 4, 5, 6
@@ -377,7 +377,7 @@ def count_robots(me, H, ht, mep: int) -> None:
     their slots), the freshest heard this round from my children and the path robots
     farther down the path, a round older."""
     size = 1
-    far = not me.has_est or hypot(me.est_x, me.est_y) > STRAY
+    far = not me.has_est or (hypot(me.est_x, me.est_y) > STRAY and me.stray_wait < STRAY_STUCK)
     word = STRAY_WORD if me.on_path and me.parent != NONE and far else 0
     for i in range(me.nheard):
         m = H[i]

@@ -139,6 +139,10 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.closing = 0  # rounds since the path came to hold every robot (0: it does not)
         self.stray_word = 0  # rounds left to the word of a stray at or below me (trees._count)
         self._close_wait = 0  # the root: rounds in a row the closing has waited for strays
+        self._stray_best = math.inf  # nearest I have come to my slot since it last moved
+        self._stray_last = math.inf  # how far from it I was a round ago
+        self._stray_rank = NONE  # my rank when it last moved
+        self._stray_wait = 0  # rounds without getting nearer (trees._nearing)
         self._stalled = 0  # rounds in a row I followed a tugger without moving (shapes)
         self._untugged_until = 0  # till this round I go my own way, tugged or not
         # experimental line-of-sight rule: on, and rounds an operation has been held up by it

@@ -18,7 +18,8 @@ CLOSE_HOLD = 20  # rounds a whole path stays loose: the last robot in makes room
 CLOSE_PACE = 0.5  # of a robot's speed: how fast the outermost slot moves as a shape closes
 STRAY = 2.0  # a path robot farther than this from its slot holds a spiral's closing up
 STRAY_WORD = 40  # rounds the word of a stray lives as it is passed up the path
-CLOSE_PATIENCE = 200  # rounds in a row the closing waits for strays before it goes on
+STRAY_STUCK = 60  # rounds a stray gets no nearer its slot before it stops holding it up
+CLOSE_PATIENCE = 600  # rounds in a row the closing waits for strays before it goes on
 
 
 def onward(closing: int) -> int:
@@ -99,7 +100,8 @@ class Trees:
         in ``STRAY_WORD`` rounds once no robot is a stray."""
         size = 1 + sum(msgs[c].size for c in self.children)
         est = self._goal_est
-        stray = self.on_path and self.parent != NONE and (est is None or math.hypot(*est) > STRAY)
+        far = est is None or (math.hypot(*est) > STRAY and self._stray_wait < STRAY_STUCK)
+        stray = self.on_path and self.parent != NONE and far
         word = STRAY_WORD if stray else 0
         now, root, dist, on = self.round, self.root, self.dist, self.on_path
         for sn, m in msgs.items():
@@ -285,6 +287,7 @@ class Trees:
             elif tm is not None and math.hypot(*tm) > 1e-9:
                 self.heading = math.atan2(tm[1], tm[0])
         if self.shaped:
+            self._nearing()
             if self.parent == NONE:
                 whole = 0 < self.count <= self.length
                 # a spiral closes round the robots in it: while some are still far from
@@ -299,6 +302,26 @@ class Trees:
                 closing = (self.closing if wait else self.closing + 1) if whole else 0
             self.closing = closing
             self.factor = self.close_up(closing)
+
+    def _nearing(self) -> None:
+        """Count the rounds I, on the path, get no nearer my slot (``_stray_wait``): a
+        stray holds the closing up only while it still comes nearer, not for a fixed
+        patience. On spiral-1000 seed 9 the path was whole at round 2,248 with its robots
+        66 from their loose slots (the median), still on their way; the root's 200 rounds
+        ran out and the spiral closed round them, and 400 inversions were left at round
+        5,000. A stray that is stuck stops holding it up after ``STRAY_STUCK`` rounds. The
+        count starts again when my slot moves (my rank changes, or the slot jumps)."""
+        est = self._goal_est
+        if not self.on_path or est is None:
+            self._stray_best, self._stray_last, self._stray_wait = math.inf, math.inf, 0
+            return
+        d = math.hypot(*est)
+        moved = self.dist != self._stray_rank or d - self._stray_last > 2 * self.hw.speed
+        if moved or d < self._stray_best - self.opts.lane_progress:
+            self._stray_best, self._stray_wait, self._stray_rank = d, 0, self.dist
+        else:
+            self._stray_wait += 1
+        self._stray_last = d
 
     def close_up(self, closing: int) -> float:
         """The factor on the shape's spacing, ``closing`` rounds after the root learnt the
