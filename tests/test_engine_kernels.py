@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from controllers.arrays.avoid import follow_the_gap, limit_step, obstacles, pull_back
 from controllers.arrays.pymath import hypot
 from controllers.arrays.records import MESSAGE, SEEN
-from controllers.arrays.sort import index, lookup
+from controllers.arrays.sort import find, index
 from controllers.connectivity import limit_step as py_limit_step
 from controllers.connectivity import pull_back as py_pull_back
 from controllers.fgm import FollowTheGap
@@ -75,7 +75,7 @@ def test_link_guard_keeps_the_same_part_of_a_step(step, kept):
     dtype=st.sampled_from([MESSAGE, SEEN]),
 )
 def test_the_hash_index_finds_what_a_scan_finds(sns, asked, dtype):
-    """``sort.index`` / ``lookup`` stand for a scan of a robot's table: the first row with
+    """``sort.index`` / ``find`` stand for a scan of a robot's table: the first row with
     the serial number asked for, -1 if none; duplicates and the rows past ``n`` (room the
     table has not filled) included."""
     table = np.zeros(len(sns) + 5, dtype)
@@ -85,4 +85,4 @@ def test_the_hash_index_finds_what_a_scan_finds(sns, asked, dtype):
     index(table, n)
     for sn in asked + sns:
         want = next((i for i, s in enumerate(sns) if s == sn), -1)
-        assert lookup(table, n, sn) == want
+        assert find(table, n, sn) == want

@@ -50,9 +50,9 @@ def index(T, n: int) -> None:
     """Rebuild the hash index of the first ``n`` rows of a table of records keyed by
     ``sn`` (my heard messages or my neighbours' places): open addressing over ``2n``
     slots, two in each row's ``ix`` field, each holding a row number. A robot in a crowd
-    remembers a couple of hundred senders and looks them up dozens of times a round; a
-    scan took most of a round. Rows are inserted in order, so a lookup meets the first
-    row with an ``sn`` first, as the scan did."""
+    remembers a couple of hundred senders and looks them up dozens of times a round,
+    which a scan of the table paid for on every lookup. Rows are inserted in order, so
+    ``find`` meets the first row with an ``sn`` first, as the scan did."""
     for i in range(n):
         T[i].ix[0] = T[i].ix[1] = -1
     size = 2 * n
@@ -64,8 +64,9 @@ def index(T, n: int) -> None:
 
 
 @njit(cache=True, inline="always")
-def lookup(T, n: int, sn: int) -> int:
-    """The row of ``sn`` among the first ``n`` rows of an ``index``-ed table, -1 if none."""
+def find(T, n: int, sn: int) -> int:
+    """The row of ``sn`` among the first ``n`` rows of an ``index``-ed table (my heard
+    messages with ``me.nheard``, my neighbours' places with ``me.nseen``), -1 if none."""
     if n == 0:
         return -1
     size = 2 * n
@@ -77,13 +78,6 @@ def lookup(T, n: int, sn: int) -> int:
         if T[i].sn == sn:
             return i
         h = h + 1 if h + 1 < size else 0
-
-
-@njit(cache=True)
-def find(H, n: int, sn: int) -> int:
-    """Index of ``sn``'s message in my memory, -1 if I have none (``n``: ``me.nheard``,
-    the rows the index was built over)."""
-    return lookup(H, n, sn)
 
 
 @njit(cache=True)
@@ -113,7 +107,7 @@ def seen_at(me, S, sn: int) -> int:
     """Index of ``sn`` among the neighbours I know the place of (recalled), -1 if not."""
     if sn == NONE:
         return -1
-    return lookup(S, me.nseen, sn)
+    return find(S, me.nseen, sn)
 
 
 @njit(cache=True)

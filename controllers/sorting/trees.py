@@ -308,7 +308,7 @@ class Trees:
         stray holds the closing up only while it still comes nearer, not for a fixed
         patience. On spiral-1000 seed 9 the path was whole at round 2,248 with its robots
         66 from their loose slots (the median), still on their way; the root's 200 rounds
-        ran out and the spiral closed round them, and 400 inversions were left at round
+        ran out and the spiral closed round them, and 387 inversions were left at round
         5,000. A stray that is stuck stops holding it up after ``STRAY_STUCK`` rounds. The
         count starts again when my slot moves (my rank changes, or the slot jumps)."""
         est = self._goal_est
