@@ -13,19 +13,9 @@ from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit
 
 from controllers.messages import Message
 from sim.sensing import grouped
-
-
-@njit(cache=True)
-def gather(records: np.ndarray, rows: np.ndarray) -> np.ndarray:
-    """``records[rows]``, compiled: numpy copies structured rows one field at a time."""
-    out = np.empty(len(rows), records.dtype)
-    for k in range(len(rows)):
-        out[k] = records[rows[k]]
-    return out
 
 
 @dataclass(frozen=True)
@@ -108,30 +98,50 @@ class Bus:
 
 @dataclass(frozen=True)
 class RecordDelivery:
-    inbox: np.ndarray  # every delivered copy, grouped by receiver index
+    inbox: np.ndarray  # every delivered copy as its row in ``log``, grouped by receiver index
     ptr: np.ndarray  # receiver j's copies are inbox[ptr[j]:ptr[j + 1]]
     src: np.ndarray
     dst: np.ndarray
     edges: np.ndarray  # as in ``Delivery``
+    log: np.ndarray  # the messages sent lately (``RecordBus``)
+    width: int  # rows a round takes in ``log``
 
 
 class RecordBus(Bus):
     """The same bus for messages that are rows of a structured array (``controllers/arrays``):
-    the same copies are delivered and lost, with the same random draws."""
+    the same copies are delivered and lost, with the same random draws.
 
-    def __init__(self, drop: float, delay: int, rng: np.random.Generator, dtype: np.dtype):
+    A copy is delivered as the row of its message in ``log``, which keeps what was sent
+    in each of the last ``delay + 1 + keep`` rounds, a slot of ``width`` rows a round: a
+    receiver refers to the message rather than copying it (``records.HEARD``), so ``keep``
+    must cover as long as a receiver may hold on to what it heard. ``width`` doubles when
+    a round's messages outgrow it, and the rows of the log move with it (``moved``).
+    """
+
+    def __init__(
+        self, drop: float, delay: int, rng: np.random.Generator, dtype: np.dtype, keep: int
+    ) -> None:
         super().__init__(drop, delay, rng)
         self.dtype = dtype
-        empty = (np.empty(0, np.int64), np.empty(0, dtype))
-        self._batches: deque[tuple[np.ndarray, np.ndarray]] = deque(empty for _ in range(delay + 1))
+        self.slots = delay + 1 + keep
+        self.width = 0
+        self.log = np.zeros(0, dtype)
+        self._senders = [np.empty(0, np.int64) for _ in range(self.slots)]
+        self._sent = np.full(self.slots, -1, np.int64)  # the round each slot was sent in
+        self._round = 0  # rounds delivered
 
     def deliver_records(self, ids: list[int], pairs: np.ndarray) -> RecordDelivery:
-        senders, records = self._batches.popleft()
-        self._batches.append((np.empty(0, np.int64), np.empty(0, self.dtype)))
+        self._round += 1
+        due = self._round - 1 - self.delay
+        slot = due % self.slots
         n = len(ids)
         none = np.empty(0, dtype=np.intp)
+        senders = self._senders[slot] if due >= 0 and self._sent[slot] == due else none
         if len(senders) == 0 or len(pairs) == 0:
-            return RecordDelivery(records[:0], np.zeros(n + 1, np.intp), none, none, none)
+            return RecordDelivery(
+                none.astype(np.int64), np.zeros(n + 1, np.intp), none, none, none, self.log,
+                self.width,
+            )  # fmt: skip
         id_arr = np.asarray(ids, dtype=np.int64)
         order = np.argsort(senders, kind="stable")
         at = np.searchsorted(senders[order], id_arr)
@@ -140,12 +150,29 @@ class RecordBus(Bus):
         row = np.where(has, order[at], -1)
         src, dst, edges = self._on_air(has, pairs)
         by, ptr = grouped(dst, n)
-        inbox = gather(records, row[src[by]])
-        return RecordDelivery(inbox, ptr, src, dst, edges)
+        inbox = slot * self.width + row[src[by]].astype(np.int64)
+        return RecordDelivery(inbox, ptr, src, dst, edges, self.log, self.width)
 
     def send_records(self, ids: list[int], records: np.ndarray) -> None:
         self.sent += len(records)
-        self._batches[-1] = (np.asarray(ids, dtype=np.int64), records.copy())
+        if len(records) > self.width:
+            self._widen(max(len(records), 2 * self.width))
+        slot = self._round % self.slots
+        self.log[slot * self.width : slot * self.width + len(records)] = records
+        self._senders[slot] = np.asarray(ids, dtype=np.int64)
+        self._sent[slot] = self._round
+
+    def _widen(self, width: int) -> None:
+        old, self.width = self.width, width
+        log = np.zeros(self.slots * width, self.dtype)
+        for k in range(self.slots * (old > 0)):
+            log[k * width : k * width + old] = self.log[k * old : (k + 1) * old]
+        self.log = log
+
+    @staticmethod
+    def moved(rows: np.ndarray, old: int, new: int) -> np.ndarray:
+        """Where rows of a log ``old`` wide are in one ``new`` wide."""
+        return rows if old == 0 else rows // old * new + rows % old
 
     def forget(self, rid: int) -> None:
-        self._batches = deque((s[s != rid], r[s != rid]) for s, r in self._batches)
+        self._senders = [np.where(s == rid, -1, s) for s in self._senders]

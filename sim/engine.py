@@ -15,10 +15,10 @@ import numba
 import numpy as np
 
 from controllers.arrays import robot as kernels
-from controllers.arrays.records import MESSAGE, SEEN, STATE, new_state, read_field
+from controllers.arrays.records import HEARD, MESSAGE, SEEN, STATE, new_state, read_field
 from controllers.arrays.robot import move_blocks
 from controllers.params import RobotParams
-from sim.bus import RecordDelivery
+from sim.bus import RecordBus, RecordDelivery
 from sim.sensing import Sensed
 
 DRAWS = 64  # random draws kept ahead per robot (it takes at most one a round)
@@ -66,13 +66,14 @@ class ArrayEngine:
         self.out = np.zeros(0, MESSAGE)
         self.start = np.zeros(0, np.int64)  # each robot's block in the pool
         self.cap = np.zeros(0, np.int64)
-        self.heard = np.zeros(0, MESSAGE)  # the pool: heard messages ...
+        self.heard = np.zeros(0, HEARD)  # the pool: heard messages (in the bus's log) ...
         self.heard_t = np.zeros(0, np.int32)  # ... the rounds they were heard ...
         self.seen = np.zeros(0, SEEN)  # ... and neighbours' last known places
         self.end = 0  # the pool is used up to here
         self._new: list[tuple[np.ndarray, np.ndarray]] = []  # rows added since last round
         self.moves = self.packs = 0  # blocks moved to the end, and times the pool was packed
         self.wide: bool | None = None  # every core (None: where ``on_every_core``)
+        self.width = 0  # the bus log's width the pool's references are for
 
     # ---------------------------------------------------------------- rows
     def add(self, rid: int, value: float, rng: np.random.Generator) -> None:
@@ -153,6 +154,9 @@ class ArrayEngine:
             raise RuntimeError("engine rows out of step with the world's robots")
         n = len(ids)
         st = self.state
+        if delivery.width != self.width:  # the log was widened: its rows moved
+            self.heard["at"] = RecordBus.moved(self.heard["at"], self.width, delivery.width)
+            self.width = delivery.width
         wide = on_every_core() if self.wide is None else self.wide
         locate_all = kernels.locate_all_parallel if wide else kernels.locate_all
         swarm_round = kernels.swarm_round_parallel if wide else kernels.swarm_round
@@ -160,6 +164,7 @@ class ArrayEngine:
         seen_at = np.empty(len(sensed.nb_ids), np.int64)
         need = locate_all(
             st,
+            delivery.log,
             self.heard,
             self.seen,
             self.start,
@@ -180,6 +185,7 @@ class ArrayEngine:
         waited = np.zeros(n, dtype=np.bool_)
         swarm_round(
             st,
+            delivery.log,
             self.heard,
             self.heard_t,
             self.seen,
@@ -212,7 +218,8 @@ class ArrayEngine:
 
     @property
     def nbytes(self) -> int:
-        """Memory the engine holds: state, pool and draws."""
+        """Memory the engine holds: state, pool and draws (the messages its pool refers to
+        are in the bus's log)."""
         return sum(a.nbytes for a in (self.state, self.heard, self.heard_t, self.seen, self.draws))
 
 

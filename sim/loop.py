@@ -118,7 +118,11 @@ class Simulation:
         if arrays and engine != "objects":
             P = params_record(self.params, av.method, av.alpha, av.beta, av.fov_deg, av.margin)
             self.engine = ArrayEngine(self.params, P)
-            self.bus: Bus = RecordBus(s.bus.drop, s.bus.delay, bus_rng, MESSAGE)
+            # a robot drops a sender it has not heard for the timeout at its next pruning,
+            # every 4 rounds (``controllers/arrays/robot.py:_hear``): until then it refers
+            # to that sender's message in the bus's log
+            keep = self.params.sorting.neighbour_timeout + 4
+            self.bus: Bus = RecordBus(s.bus.drop, s.bus.delay, bus_rng, MESSAGE, keep)
         else:
             self.bus = Bus(s.bus.drop, s.bus.delay, bus_rng)
         self.robots: dict[int, Robot | RowView] = {}

@@ -48,3 +48,39 @@ def test_a_removed_robot_sends_nothing_more():
     lossy.deliver(ids, many)
     assert lossy.delivered + lossy.dropped == 800
     assert 300 < lossy.dropped < 500
+
+
+def _records(ids, stamp):
+    from controllers.arrays.records import MESSAGE
+
+    r = np.zeros(len(ids), MESSAGE)
+    r["sn"], r["seq"] = ids, stamp
+    return r
+
+
+def test_a_record_bus_delivers_rows_of_its_log_that_stay_put_while_it_widens():
+    """A delivered copy is the row of its message in the log: it reads the message sent,
+    after ``delay`` rounds, and still does ``keep`` rounds on, when more robots have made
+    the log wider (``moved``) and newer rounds have been sent."""
+    from controllers.arrays.records import MESSAGE
+    from sim.bus import RecordBus
+
+    bus = RecordBus(0.0, 1, np.random.default_rng(0), MESSAGE, keep=3)
+    pairs = np.array([[0, 1], [1, 2]])
+    ids = [10, 11, 12]
+    assert len(bus.deliver_records(ids, pairs).inbox) == 0
+    bus.send_records(ids, _records(ids, 1))
+    assert len(bus.deliver_records(ids, pairs).inbox) == 0  # delay 1: not on air yet
+    bus.send_records(ids, _records(ids, 2))
+    d = bus.deliver_records(ids, pairs)
+    rows, width = d.inbox, d.width
+    assert d.log[rows]["sn"].tolist() == [11, 10, 12, 11]  # receivers 10, 11, 11, 12
+    assert d.ptr.tolist() == [0, 1, 3, 4] and set(d.log[rows]["seq"]) == {1}
+    more = [*ids, 13, 14, 15, 16]  # newcomers: the log widens
+    for stamp in (3, 4, 5):
+        bus.send_records(more, _records(more, stamp))
+        d = bus.deliver_records(more, pairs)
+    assert d.width > width
+    old = d.log[RecordBus.moved(rows, width, d.width)]
+    assert old["sn"].tolist() == [11, 10, 12, 11] and set(old["seq"]) == {1}
+    assert set(d.log[d.inbox]["seq"]) == {4}

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from controllers.arrays.avoid import follow_the_gap, limit_step, obstacles, pull_back
 from controllers.arrays.pymath import hypot
-from controllers.arrays.records import MESSAGE, SEEN
+from controllers.arrays.records import HEARD, SEEN
 from controllers.arrays.sort import find, index
 from controllers.connectivity import limit_step as py_limit_step
 from controllers.connectivity import pull_back as py_pull_back
@@ -72,7 +72,7 @@ def test_link_guard_keeps_the_same_part_of_a_step(step, kept):
 @given(
     sns=st.lists(st.integers(0, 2**31 - 1) | st.integers(0, 40), max_size=80),
     asked=st.lists(st.integers(-1, 2**31 - 1) | st.integers(0, 40), max_size=40),
-    dtype=st.sampled_from([MESSAGE, SEEN]),
+    dtype=st.sampled_from([HEARD, SEEN]),
 )
 def test_the_hash_index_finds_what_a_scan_finds(sns, asked, dtype):
     """``sort.index`` / ``find`` stand for a scan of a robot's table: the first row with

@@ -22,12 +22,12 @@ def toward(me, S, P, sn: int):
 
 
 @njit(cache=True)
-def wide_goal(me, H, ht, S, P, gx: float, gy: float):
+def wide_goal(me, L, H, ht, S, P, gx: float, gy: float):
     sx, sy, n = gx, gy, 1
     for k in range(2, P.goal_pairs + 1):
         ja = jb = -1
         for i in range(me.nheard):
-            m = H[i]
+            m = L[H[i].at]
             if ht[i] < me.round - 2 or not (m.on_path and m.go) or m.epoch != me.epoch:
                 continue
             if not my_root(me, m):
@@ -48,8 +48,8 @@ def wide_goal(me, H, ht, S, P, gx: float, gy: float):
 
 
 @njit(cache=True)
-def beside_parent(me, H, S, P, px: float, py: float):
-    pm = H[find(H, me.nheard, me.parent)]
+def beside_parent(me, L, H, S, P, px: float, py: float):
+    pm = L[H[find(H, me.nheard, me.parent)].at]
     if pm.on_path:
         ja, jb = seen_at(me, S, pm.parent), seen_at(me, S, pm.fparent)
         if ja >= 0 and jb >= 0:
@@ -140,7 +140,7 @@ def _set_add(table, fill_used, k: int):
 
 
 @njit(cache=True)
-def tree_ids(me, H, S, mep: int, ids) -> int:
+def tree_ids(me, L, H, S, mep: int, ids) -> int:
     """My tree neighbours whose place I know, into ``ids``: parent, children, the partner
     of my request and the child I accepted, in the order the controller's set of them
     iterates (``tree = {parent, *children}``, then ``add``, ``discard(NONE)``): an edge
@@ -150,7 +150,7 @@ def tree_ids(me, H, S, mep: int, ids) -> int:
     fill_used = np.zeros(2, np.int64)
     table = _set_add(table, fill_used, me.parent)
     for i in range(me.nheard):
-        if my_child(me, H[i], mep):
+        if my_child(me, L[H[i].at], mep):
             table = _set_add(table, fill_used, H[i].sn)
     if me.req:
         table = _set_add(table, fill_used, me.req_target)

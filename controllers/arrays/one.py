@@ -12,6 +12,7 @@ import numpy as np
 
 from controllers.arrays import records
 from controllers.arrays.records import (
+    HEARD,
     KEYS,
     MESSAGE,
     SEEN,
@@ -31,7 +32,7 @@ from controllers.sorting.controller import Decision
 # the optional fields a ``Message`` has: the record's flag, and its value fields
 OPTIONAL = {k: v for k, v in records.OPTIONAL.items() if v[0] in MESSAGE.names}
 _KEYED = ("key_v", "root_v", "root_s", "sub_v", "sub_s", "gmax_v", "gmax_s")
-_RECORD_ONLY = {f for flag, fields in OPTIONAL.values() for f in (flag, *fields)} | {"ntug", "ix"}
+_RECORD_ONLY = {f for flag, fields in OPTIONAL.values() for f in (flag, *fields)} | {"ntug"}
 
 
 def to_record(m: Message) -> np.void:
@@ -92,7 +93,8 @@ class OneRobot:
         s["sn"], s["params"], s["rng"] = sn, params, rng
         s["P"] = P if P is not None else params_record(params, "none", 1.0, 1.0, 180.0, 0.1)
         s["row"] = new_state(sn, value, params)
-        s["heard"] = np.zeros(capacity, MESSAGE)
+        s["heard"] = np.zeros(capacity, HEARD)
+        s["log"] = np.zeros(0, MESSAGE)  # the messages my heard table refers to
         s["heard_t"] = np.zeros(capacity, np.int32)
         s["seen"] = np.zeros(capacity, SEEN)
         s["draws"] = rng.integers(0, 4, size=256)
@@ -124,9 +126,15 @@ class OneRobot:
 
     # --------------------------------------------------------------- round
     def _inputs(self, inbox: list[Message], readings: Readings):
+        """The round's inputs; my log is rebuilt from what my heard table refers to and
+        the inbox, so that it holds no more than I remember."""
         box = np.zeros(len(inbox), MESSAGE)
         for k, m in enumerate(inbox):
             box[k] = to_record(m)
+        live = self.heard[: self.nheard]
+        self.__dict__["log"] = np.concatenate([self.log[live["at"]], box])
+        live["at"] = np.arange(len(live))
+        refs = np.arange(len(live), len(live) + len(box), dtype=np.int64)
         nb = readings.neighbours
         nb_sn = np.array(list(nb), dtype=np.int64)
         nb_xy = np.array(list(nb.values()), dtype=float).reshape(-1, 2)
@@ -139,25 +147,25 @@ class OneRobot:
                 new = np.zeros(2 * need, old.dtype)
                 new[: len(old)] = old
                 self.__dict__[name] = new
-        return box, nb_sn, nb_xy, discs, walls
+        return refs, nb_sn, nb_xy, discs, walls
 
     def step(self, inbox: list[Message], readings: Readings) -> Decision:
         """The sort alone (``SortingController.step``)."""
-        box, nb_sn, nb_xy, _, walls = self._inputs(inbox, readings)
+        refs, nb_sn, nb_xy, _, walls = self._inputs(inbox, readings)
         gx, gy, keep, kept = sort_round(
-            self.row[0], self.heard, self.heard_t, self.seen, self.P[0], box, nb_sn, nb_xy,
-            walls, self.draws,
+            self.row[0], self.log, self.heard, self.heard_t, self.seen, self.P[0], refs, nb_sn,
+            nb_xy, walls, self.draws,
         )  # fmt: skip
         keep_t = tuple(tuple(float(v) for v in q) for q in keep)
         return Decision((gx, gy), keep_t, tuple(int(sn) for sn in kept))
 
     def command(self, inbox: list[Message], readings: Readings) -> Command:
         """The whole robot: sort, avoidance, link guard (``Robot.step``)."""
-        box, nb_sn, nb_xy, discs, walls = self._inputs(inbox, readings)
-        heard_at, seen_at = np.empty(len(box), np.int64), np.empty(len(nb_sn), np.int64)
-        locate(self.row[0], self.heard, self.seen, box, nb_sn, heard_at, seen_at)
+        refs, nb_sn, nb_xy, discs, walls = self._inputs(inbox, readings)
+        heard_at, seen_at = np.empty(len(refs), np.int64), np.empty(len(nb_sn), np.int64)
+        locate(self.row[0], self.log, self.heard, self.seen, refs, nb_sn, heard_at, seen_at)
         sx, sy, waited = robot_round(
-            self.row[0], self.heard, self.heard_t, self.seen, self.P[0], box, nb_sn, nb_xy,
-            discs, walls, self.draws, self.out[0], heard_at, seen_at,
+            self.row[0], self.log, self.heard, self.heard_t, self.seen, self.P[0], refs, nb_sn,
+            nb_xy, discs, walls, self.draws, self.out[0], heard_at, seen_at,
         )  # fmt: skip
         return Command(to_message(self.out[0]), (sx, sy), bool(waited))

@@ -73,8 +73,18 @@ MESSAGE = np.dtype(
         ("has_top", np.bool_),
         ("top_v", np.float64),
         ("top_s", np.int32),
-        # not sent: where a receiver files the record in its own heard table (``sort.index``)
-        ("ix", np.int32, (2,)),
+    ]
+)
+
+# a message I heard: the sender, and where its message is in the log of messages sent
+# lately (``sim.bus.RecordBus``). A message never changes once sent, so every receiver
+# refers to the one copy, as the object controllers share one ``Message``; a robot in a
+# crowd remembers a couple of hundred senders, and a copy of each was most of its memory.
+HEARD = np.dtype(
+    [
+        ("sn", np.int32),
+        ("at", np.int64),
+        ("ix", np.int32, (2,)),  # the table's hash index (``sort.index``)
     ]
 )
 

@@ -63,13 +63,13 @@ def _recall(me, S, P, nb_sn, nb_xy, at) -> None:
 
 
 @njit(cache=True)
-def _hear(me, H, ht, P, inbox, at) -> None:
+def _hear(me, L, H, ht, P, inbox, at) -> None:
     for k in range(len(inbox)):
         i = at[k]
         if i < 0:
             i = me.nheard
             me.nheard += 1
-        H[i] = inbox[k]
+        H[i].sn, H[i].at = L[inbox[k]].sn, inbox[k]
         ht[i] = me.round
     if me.round % 4 == 0:
         horizon = me.round - P.neighbour_timeout
@@ -86,10 +86,10 @@ def _hear(me, H, ht, P, inbox, at) -> None:
 
 # ----------------------------------------------------------------- motion
 @njit(cache=True)
-def _keep(me, H, S, P, mep: int):
+def _keep(me, L, H, S, P, mep: int):
     """The tree neighbours my step must stay in range of: rows x, y, slack."""
     ids = np.empty(me.nheard + 3, np.int64)
-    n = tree_ids(me, H, S, mep, ids)
+    n = tree_ids(me, L, H, S, mep, ids)
     keep = np.empty((n, 3))
     for q in range(n):
         j = seen_at(me, S, ids[q])
@@ -99,9 +99,9 @@ def _keep(me, H, S, P, mep: int):
 
 
 @njit(cache=True)
-def _motion(me, H, ht, S, P, mep: int):
+def _motion(me, L, H, ht, S, P, mep: int):
     """``_motion`` under the paper's rule: (goal x, goal y, keep, keep ids)."""
-    keep, kept = _keep(me, H, S, P, mep)
+    keep, kept = _keep(me, L, H, S, P, mep)
     if me.go and (me.parent == NONE or (me.key_v == me.gmax_v and me.sn == me.gmax_s)):
         return 0.0, 0.0, keep, kept  # the min and the max hold still
     jp = seen_at(me, S, me.parent)
@@ -120,9 +120,9 @@ def _motion(me, H, ht, S, P, mep: int):
         else:
             gx, gy = (px + S[jf].x) / 2, (py + S[jf].y) / 2
             if P.goal_pairs > 1:
-                gx, gy = wide_goal(me, H, ht, S, P, gx, gy)
+                gx, gy = wide_goal(me, L, H, ht, S, P, gx, gy)
     else:
-        gx, gy = beside_parent(me, H, S, P, px, py)
+        gx, gy = beside_parent(me, L, H, S, P, px, py)
     if jt >= 0:
         me.need = hypot(S[jt].x, S[jt].y)
     else:
@@ -137,53 +137,53 @@ def _motion(me, H, ht, S, P, mep: int):
 
 # ------------------------------------------------------------------ round
 @njit(cache=True)
-def _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws, heard_at, seen_at_):
+def _sort(me, L, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws, heard_at, seen_at_):
     """``SortingController.step``: (goal x, goal y, keep, keep ids)."""
     me.round += 1
     me.aim_x = me.aim_y = 0.0
     me.following = me.going_round = NONE
     me.folded = False
     _recall(me, S, P, nb_sn, nb_xy, seen_at_)
-    _hear(me, H, ht, P, inbox, heard_at)
+    _hear(me, L, H, ht, P, inbox, heard_at)
     newest = me.epoch
     for i in range(me.nheard):
-        if H[i].epoch > newest:
-            newest = H[i].epoch
+        if L[H[i].at].epoch > newest:
+            newest = L[H[i].at].epoch
     if newest > me.epoch:
         restart(me, P, newest)
     mep = me.epoch
     count = 0
     for i in range(me.nheard):
-        if H[i].epoch == mep:
+        if L[H[i].at].epoch == mep:
             count += 1
     me.lagging = count < me.nheard
     if P.slots:
-        slots.align(me, H, ht, S, P, mep)
+        slots.align(me, L, H, ht, S, P, mep)
     if not me.go:
-        elect(me, H, ht, S, P, mep)
+        elect(me, L, H, ht, S, P, mep)
     if me.go:
-        feedback(me, H, ht, P, mep)
-        freshness(me, H, ht, S, P, mep)
+        feedback(me, L, H, ht, P, mep)
+        freshness(me, L, H, ht, S, P, mep)
     if me.go and me.go_round < 0:
         me.go_round = me.round
     if me.go:
-        handshake(me, H, ht, S, P, mep, draws)
-        feedback(me, H, ht, P, mep)
+        handshake(me, L, H, ht, S, P, mep, draws)
+        feedback(me, L, H, ht, P, mep)
         if P.slots:
-            slots.chain(me, H, ht, S, P)
-            return slots.motion(me, H, ht, S, P, mep, walls)
-        return _motion(me, H, ht, S, P, mep)
+            slots.chain(me, L, H, ht, S, P)
+            return slots.motion(me, L, H, ht, S, P, mep, walls)
+        return _motion(me, L, H, ht, S, P, mep)
     gx, gy = toward(me, S, P, me.approach)
     return gx, gy, np.empty((0, 3)), np.empty(0, np.int64)
 
 
 @njit(cache=True)
-def sort_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws):
+def sort_round(me, L, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws):
     """The sort alone, for a robot driven by hand (``controllers/arrays/one.py``)."""
     heard_at = np.empty(len(inbox), np.int64)
     seen_at_ = np.empty(len(nb_sn), np.int64)
-    locate(me, H, S, inbox, nb_sn, heard_at, seen_at_)
-    return _sort(me, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws, heard_at, seen_at_)
+    locate(me, L, H, S, inbox, nb_sn, heard_at, seen_at_)
+    return _sort(me, L, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws, heard_at, seen_at_)
 
 
 @njit(cache=True)
@@ -196,12 +196,14 @@ def _avoid(gx: float, gy: float, obs, P, escape: bool):
 
 
 @njit(cache=True)
-def robot_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, discs, walls, draws, out, heard_at, seen_at_):
+def robot_round(
+    me, L, H, ht, S, P, inbox, nb_sn, nb_xy, discs, walls, draws, out, heard_at, seen_at_
+):
     """Sort, avoid, keep the tree edges (``Robot.step``); (step x, step y, waited).
     ``heard_at`` / ``seen_at_``: where each sender and neighbour already is in my tables
     (``locate``)."""
     gx, gy, keep, kept = _sort(
-        me, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws, heard_at, seen_at_
+        me, L, H, ht, S, P, inbox, nb_sn, nb_xy, walls, draws, heard_at, seen_at_
     )
     if P.slots:
         if me.following != me.f_following:
@@ -212,7 +214,7 @@ def robot_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, discs, walls, draws, out, 
             found, bx, by = bug.follow(
                 me, me.aim_x, me.aim_y, walls, P,
                 me.following != NONE,
-                me.nheld > 0 and slots.followed(me, H, ht, kept),
+                me.nheld > 0 and slots.followed(me, L, H, ht, kept),
                 me.nheld > 0,
                 me.detour > 0,
             )  # fmt: skip
@@ -251,7 +253,7 @@ def robot_round(me, H, ht, S, P, inbox, nb_sn, nb_xy, discs, walls, draws, out, 
             me.escaping, me.stuck = ESCAPE_ROUNDS, 0
     else:
         me.stuck = 0
-    _moved(me, H, ht, S, P, sx, sy)
+    _moved(me, L, H, ht, S, P, sx, sy)
     broadcast(me, P, out)
     return sx, sy, waited
 
@@ -279,7 +281,7 @@ def _holders(me, wx: float, wy: float, sx: float, sy: float, keep, kept, P) -> N
 
 
 @njit(cache=True)
-def _pin(me, H, ht, P) -> None:
+def _pin(me, L, H, ht, P) -> None:
     """``Detour._pin``: rounds the root's edge held me back while I followed a wall; too
     many, and I leave the path."""
     if me.detour > 0:
@@ -290,21 +292,21 @@ def _pin(me, H, ht, P) -> None:
     if P.shaped and closed(P.shape) and slots.fold_stuck(me, P):
         me.leaving, me.fold_wait, me.rejoin = LEAVE_ROUNDS, 0, True
         return
-    pi = fresh(me, H, ht, P, me.parent)
+    pi = fresh(me, L, H, ht, P, me.parent)
     holds = False
     for q in range(me.nheld):
         holds = holds or me.held[q] == me.parent
-    pinned = me.f_active and me.on_path and pi >= 0 and H[pi].parent == NONE and holds
+    pinned = me.f_active and me.on_path and pi >= 0 and L[H[pi].at].parent == NONE and holds
     me.pinned = me.pinned + 1 if pinned else 0
     if me.pinned >= LEAVE_AFTER and me.detour == 0 and me.has_est:
         me.leaving, me.pinned, me.rejoin = LEAVE_ROUNDS, 0, False
 
 
 @njit(cache=True)
-def _moved(me, H, ht, S, P, sx: float, sy: float) -> None:
+def _moved(me, L, H, ht, S, P, sx: float, sy: float) -> None:
     """``SortingController.moved``: the step taken; remembered places shift the other way."""
     if P.slots:
-        _pin(me, H, ht, P)
+        _pin(me, L, H, ht, P)
     if P.shaped:
         slots.tug_stalled(me, P, sx, sy)
     if sx == 0.0 and sy == 0.0:
@@ -357,12 +359,12 @@ def broadcast(me, P, out) -> None:
 
 
 @njit(cache=True)
-def locate(me, H, S, inbox, nb_sn, heard_at, seen_at_) -> int:
+def locate(me, L, H, S, inbox, nb_sn, heard_at, seen_at_) -> int:
     """Where each sender in my inbox, and each neighbour I sense, already is in my tables
     (-1: new), and how many slots the round fills."""
     new = 0
     for k in range(len(inbox)):
-        heard_at[k] = find(H, me.nheard, inbox[k].sn)
+        heard_at[k] = find(H, me.nheard, L[inbox[k]].sn)
         new += heard_at[k] < 0
     most = me.nheard + new
     new = 0
@@ -372,13 +374,14 @@ def locate(me, H, S, inbox, nb_sn, heard_at, seen_at_) -> int:
     return max(most, me.nseen + new)
 
 
-def _locate_all(state, heard, seen, start, inbox, iptr, nb_sn, nptr, heard_at, seen_at_):
+def _locate_all(state, log, heard, seen, start, inbox, iptr, nb_sn, nptr, heard_at, seen_at_):
     """``locate`` for every robot, on its own rows; the slots each needs."""
     need = np.empty(len(state), np.int64)
     for i in prange(len(state)):
         me = state[i]
         need[i] = locate(
             me,
+            log,
             heard[start[i] : start[i] + me.nheard],
             seen[start[i] : start[i] + me.nseen],
             inbox[iptr[i] : iptr[i + 1]],
@@ -403,8 +406,8 @@ def move_blocks(heard, heard_t, seen, old, new, size) -> None:
 
 
 def _swarm_round(
-    state, heard, heard_t, seen, start, cap, params, inbox, iptr, nb_sn, nb_xy, nptr, discs, dptr,
-    walls, wptr, draws, out, steps, waited, heard_at, seen_at_,
+    state, log, heard, heard_t, seen, start, cap, params, inbox, iptr, nb_sn, nb_xy, nptr, discs,
+    dptr, walls, wptr, draws, out, steps, waited, heard_at, seen_at_,
 ) -> None:  # fmt: skip
     """Every robot's round, each on its own rows and its own slice of the round's data
     (no robot reads another's row, so the order of robots does not matter). ``params``
@@ -413,6 +416,7 @@ def _swarm_round(
         a, b = start[i], start[i] + cap[i]
         sx, sy, w = robot_round(
             state[i],
+            log,
             heard[a:b],
             heard_t[a:b],
             seen[a:b],

@@ -73,7 +73,7 @@ def beside_gap(ax: float, ay: float, bx: float, by: float, off: float):
 
 # --------------------------------------------------------------- the frame
 @njit(cache=True)
-def align(me, H, ht, S, P, mep: int) -> None:
+def align(me, L, H, ht, S, P, mep: int) -> None:
     """``_align``: my theta from neighbours' probes of me, then a probe of my own."""
     if not (me.troot_v == me.root_v and me.troot_s == me.root_s):
         me.has_theta = False
@@ -86,13 +86,13 @@ def align(me, H, ht, S, P, mep: int) -> None:
         rows = np.empty(me.nheard, np.int64)
         k = 0
         for i in range(me.nheard):
-            if H[i].epoch == mep:
+            if L[H[i].at].epoch == mep:
                 sns[k], rows[k] = H[i].sn, i
                 k += 1
         order = np.argsort(sns[:k])
         for q in range(k):
             i = rows[order[q]]
-            m = H[i]
+            m = L[H[i].at]
             if m.probe_to != me.sn or not m.has_theta or not m.has_probe:
                 continue
             if not my_root(me, m) or ht[i] != me.round:
@@ -119,7 +119,7 @@ def align(me, H, ht, S, P, mep: int) -> None:
         sns = np.empty(me.nheard, np.int64)
         without = np.empty(me.nheard, np.bool_)
         for i in range(me.nheard):
-            m = H[i]
+            m = L[H[i].at]
             if m.epoch != mep or not my_root(me, m) or seen_at(me, S, m.sn) < 0:
                 continue
             sns[n_near], without[n_near] = m.sn, not m.has_theta
@@ -140,85 +140,85 @@ def align(me, H, ht, S, P, mep: int) -> None:
 
 # ------------------------------------------------------- along the tree
 @njit(cache=True)
-def walk(me, H, ht, S, P, first: int, down: bool):
+def walk(me, L, H, ht, S, P, first: int, down: bool):
     """``_walk``: (row of the farthest robot I sense along the tree from ``first``, hops,
     the largest key on the way as value and serial); row -1 when ``first`` is not heard
     lately or not sensed."""
-    i = fresh(me, H, ht, P, first)
+    i = fresh(me, L, H, ht, P, first)
     if i < 0 or seen_at(me, S, first) < 0:
         return -1, 0, 0.0, 0
     hops = 1
     visited = np.empty(me.nheard + 2, np.int64)
     visited[0], visited[1] = me.sn, first
     nv = 2
-    tv, ts = H[i].key_v, int(H[i].sn)  # the largest key on the way
+    tv, ts = L[H[i].at].key_v, int(H[i].sn)  # the largest key on the way
     while True:
-        m = H[i]
+        m = L[H[i].at]
         nxt = m.fparent if down else m.parent
         if nxt == NONE or seen_at(me, S, nxt) < 0:
             return i, hops, tv, ts
         for v in range(nv):
             if visited[v] == nxt:
                 return i, hops, tv, ts
-        n = fresh(me, H, ht, P, nxt)
-        if n < 0 or not H[n].go or (down and not H[n].on_path):
+        n = fresh(me, L, H, ht, P, nxt)
+        if n < 0 or not L[H[n].at].go or (down and not L[H[n].at].on_path):
             return i, hops, tv, ts
         if nv == len(visited):
             return i, hops, tv, ts
         visited[nv] = nxt
         nv += 1
         i, hops = n, hops + 1
-        if key_lt(tv, ts, H[n].key_v, H[n].sn):
-            tv, ts = H[n].key_v, int(H[n].sn)
+        if key_lt(tv, ts, L[H[n].at].key_v, H[n].sn):
+            tv, ts = L[H[n].at].key_v, int(H[n].sn)
 
 
 @njit(cache=True)
-def chain(me, H, ht, S, P) -> None:
+def chain(me, L, H, ht, S, P) -> None:
     """``_chain``: rank, path length, vectors to both ends in the root's frame; on a shape,
     its heading and how far it has closed."""
     me.off_path = 0 if me.on_path else me.off_path + 1
-    fi = fresh(me, H, ht, P, me.fparent) if me.fparent != NONE else -1
+    fi = fresh(me, L, H, ht, P, me.fparent) if me.fparent != NONE else -1
     me.succ = fi >= 0
     if fi >= 0:
-        me.succ_v, me.succ_s = H[fi].key_v, H[fi].sn
+        me.succ_v, me.succ_s = L[H[fi].at].key_v, H[fi].sn
     me.has_min = False
     closing = onward(me.closing)
     me.top_v, me.top_s = me.key_v, me.sn
     if me.parent == NONE:
         me.has_min, me.min_x, me.min_y = True, 0.0, 0.0
     else:
-        a, hops, tv, ts = walk(me, H, ht, S, P, me.parent, False)
+        a, hops, tv, ts = walk(me, L, H, ht, S, P, me.parent, False)
         if a >= 0:
-            closing = onward(H[a].closing)  # its word is a round old
+            closing = onward(L[H[a].at].closing)  # its word is a round old
             if P.shaped and me.on_path:
-                if H[a].has_top and key_lt(tv, ts, H[a].top_v, H[a].top_s):
-                    tv, ts = H[a].top_v, H[a].top_s
+                if L[H[a].at].has_top and key_lt(tv, ts, L[H[a].at].top_v, L[H[a].at].top_s):
+                    tv, ts = L[H[a].at].top_v, L[H[a].at].top_s
                 if key_lt(me.top_v, me.top_s, tv, ts):
                     me.top_v, me.top_s = tv, ts
-            me.dist = H[a].dist + hops
-            if H[a].has_min and me.has_theta:
+            me.dist = L[H[a].at].dist + hops
+            if L[H[a].at].has_min and me.has_theta:
                 j = seen_at(me, S, H[a].sn)
                 ex, ey = turn(S[j].x, S[j].y, me.theta)
-                me.has_min, me.min_x, me.min_y = True, ex + H[a].min_x, ey + H[a].min_y
+                me.has_min, me.min_x, me.min_y = True, ex + L[H[a].at].min_x, ey + L[H[a].at].min_y
     me.has_max, me.length = False, 0
     if me.key_v == me.gmax_v and me.sn == me.gmax_s:
         me.has_max, me.max_x, me.max_y, me.length = True, 0.0, 0.0, me.dist + 1
-    elif me.on_path and fi >= 0 and H[fi].parent == me.sn:
-        z, _, _, _ = walk(me, H, ht, S, P, me.fparent, True)
+    elif me.on_path and fi >= 0 and L[H[fi].at].parent == me.sn:
+        z, _, _, _ = walk(me, L, H, ht, S, P, me.fparent, True)
         if z >= 0:
-            me.length = H[z].length
-            if H[z].has_max and me.has_theta:
+            me.length = L[H[z].at].length
+            if L[H[z].at].has_max and me.has_theta:
                 j = seen_at(me, S, H[z].sn)
                 ex, ey = turn(S[j].x, S[j].y, me.theta)
-                me.has_max, me.max_x, me.max_y = True, ex + H[z].max_x, ey + H[z].max_y
+                me.has_max, me.max_x, me.max_y = True, ex + L[H[z].at].max_x, ey + L[H[z].at].max_y
     if not P.shaped:
         return
     if me.length > 0:
         me.span = me.length
     elif not me.on_path and me.parent != NONE:
-        pi = fresh(me, H, ht, P, me.parent)
-        if pi >= 0 and H[pi].on_path and H[pi].length > 0:
-            me.span = H[pi].length
+        pi = fresh(me, L, H, ht, P, me.parent)
+        if pi >= 0 and L[H[pi].at].on_path and L[H[pi].at].length > 0:
+            me.span = L[H[pi].at].length
     if me.parent == NONE and not me.has_heading:
         # the shape reaches out toward where the max is when motion starts; a root elected
         # after a fault keeps the heading of the shape the swarm has been building
@@ -413,10 +413,10 @@ def by_lane(me, P, gx: float, gy: float, walls):
 
 
 @njit(cache=True)
-def waiting_point(me, H, S, P, px: float, py: float):
+def waiting_point(me, L, H, S, P, px: float, py: float):
     """``_waiting_point`` on the line: beside the edge I will be inserted into, or past my
     parent toward the end where my place is."""
-    pm = H[find(H, me.nheard, me.parent)]
+    pm = L[H[find(H, me.nheard, me.parent)].at]
     js = seen_at(me, S, pm.fparent) if pm.on_path and pm.fparent != NONE else -1
     bracketed = (
         pm.succ
@@ -427,7 +427,7 @@ def waiting_point(me, H, S, P, px: float, py: float):
         return beside_gap(px, py, S[js].x, S[js].y, P.beside)
     if pm.on_path and me.has_theta and P.shaped:
         below = key_lt(me.key_v, me.sn, pm.key_v, pm.sn)
-        return shape_wait(me, H, S, P, px, py, pm.dist, bracketed, below)
+        return shape_wait(me, L, H, S, P, px, py, pm.dist, bracketed, below)
     if pm.on_path and me.has_theta:
         th = me.theta
         if bracketed and pm.has_max and pm.length > pm.dist + 1:
@@ -442,20 +442,20 @@ def waiting_point(me, H, S, P, px: float, py: float):
             ex, ey = turn(ex0, ey0, -th)
             f = min(1.0, P.seek / hypot(ex, ey))
             return px + ex * f, py + ey * f
-    return beside_parent(me, H, S, P, px, py)
+    return beside_parent(me, L, H, S, P, px, py)
 
 
 @njit(cache=True)
-def shape_wait(me, H, S, P, px: float, py: float, d: int, bracketed: bool, below: bool):
+def shape_wait(me, L, H, S, P, px: float, py: float, d: int, bracketed: bool, below: bool):
     """``_shape_wait``: my parent's successor is a slot on from my parent, and robots below
     (above) my key lie back (on) along the shape."""
     ok, hx, hy = shape_slot(me, P, d)
     if not ok:
-        return beside_parent(me, H, S, P, px, py)
+        return beside_parent(me, L, H, S, P, px, py)
     if bracketed:
         okn, nx, ny = shape_slot(me, P, d + 1)
         if not okn:
-            return beside_parent(me, H, S, P, px, py)
+            return beside_parent(me, L, H, S, P, px, py)
         tx, ty = turn(nx - hx, ny - hy, -me.theta)
         return beside_gap(px, py, px + tx, py + ty, P.beside)
     hops = max(1, int(np.rint(P.seek / (P.spacing * me.factor * stretch(me, P)))))
@@ -463,7 +463,7 @@ def shape_wait(me, H, S, P, px: float, py: float, d: int, bracketed: bool, below
     oka, pax, pay = shape_slot(me, P, f - 1)
     okb, pbx, pby = shape_slot(me, P, f + 1)
     if not (oka and okb) or hypot(pbx - pax, pby - pay) < 1e-9:
-        return beside_parent(me, H, S, P, px, py)
+        return beside_parent(me, L, H, S, P, px, py)
     ax, ay = turn(pax - hx, pay - hy, -me.theta)
     bx, by = turn(pbx - hx, pby - hy, -me.theta)
     return beside_gap(px + ax, py + ay, px + bx, py + by, P.beside)
@@ -471,13 +471,13 @@ def shape_wait(me, H, S, P, px: float, py: float, d: int, bracketed: bool, below
 
 # ------------------------------------------------------------- the tugs
 @njit(cache=True)
-def cut_off(me, H, ht, S, P, ids, n: int, out) -> int:
+def cut_off(me, L, H, ht, S, P, ids, n: int, out) -> int:
     """``_cut_off``: neighbours in reach whose parent is gone, after ``ids[:n]`` in
     ``out``; the new count."""
     lag = me.seq - P.seq_margin
     k = n
     for i in range(me.nheard):
-        m = H[i]
+        m = L[H[i].at]
         if ht[i] < me.round - 1 or not m.go or m.epoch != me.epoch or not my_root(me, m):
             continue
         if not (m.stale if P.shaped else m.seq < lag):
@@ -496,19 +496,19 @@ def cut_off(me, H, ht, S, P, ids, n: int, out) -> int:
 
 
 @njit(cache=True)
-def give(me, H, ht, sn: int) -> float:
+def give(me, L, H, ht, sn: int) -> float:
     """``_give``: room on my edge to a neighbour that comes round a wall to me."""
     i = find(H, me.nheard, sn)
-    if i < 0 or ht[i] < me.round - 1 or H[i].follows != me.sn:
+    if i < 0 or ht[i] < me.round - 1 or L[H[i].at].follows != me.sn:
         return 0.0
-    for q in range(H[i].ntug):
-        if H[i].tug[q] != me.sn:
+    for q in range(L[H[i].at].ntug):
+        if L[H[i].at].tug[q] != me.sn:
             return 0.0
     return FOLLOW_GIVE
 
 
 @njit(cache=True)
-def tugger(me, H, ht, S, P, ids, n: int, walls) -> int:
+def tugger(me, L, H, ht, S, P, ids, n: int, walls) -> int:
     """``_tugger``: the farthest tree neighbour that says I hold it back; and one behind a
     wall from me, for ``TUG_MEMORY`` rounds after its word or until I see it."""
     now = me.round
@@ -516,7 +516,7 @@ def tugger(me, H, ht, S, P, ids, n: int, walls) -> int:
         return NONE
     best, best_d, live = NONE, -1.0, False
     for i in range(me.nheard):
-        if not is_tugger(me, H, ht, i):
+        if not is_tugger(me, L, H, ht, i):
             continue
         sn = H[i].sn
         inside = False
@@ -548,7 +548,7 @@ def tugger(me, H, ht, S, P, ids, n: int, walls) -> int:
 
 # ------------------------------------------------------------- the step
 @njit(cache=True)
-def _own_goal(me, H, ht, S, P, mep: int, px: float, py: float, lanes: bool, walls):
+def _own_goal(me, L, H, ht, S, P, mep: int, px: float, py: float, lanes: bool, walls):
     """``_own_goal``: (found, x, y)."""
     if me.detour > 0 and me.has_est:
         return True, me.est_x, me.est_y
@@ -566,24 +566,24 @@ def _own_goal(me, H, ht, S, P, mep: int, px: float, py: float, lanes: bool, wall
             return False, 0.0, 0.0
         gx, gy = (px + S[jf].x) / 2, (py + S[jf].y) / 2
         if P.goal_pairs > 1:
-            gx, gy = wide_goal(me, H, ht, S, P, gx, gy)
+            gx, gy = wide_goal(me, L, H, ht, S, P, gx, gy)
         return True, gx, gy
-    gx, gy = waiting_point(me, H, S, P, px, py)
+    gx, gy = waiting_point(me, L, H, S, P, px, py)
     return True, gx, gy
 
 
 @njit(cache=True)
-def motion(me, H, ht, S, P, mep: int, walls):
+def motion(me, L, H, ht, S, P, mep: int, walls):
     """``_motion`` under the slots rule: (goal x, goal y, keep, keep ids)."""
     ids = np.empty(2 * me.nheard + 3, np.int64)
-    n = tree_ids(me, H, S, mep, ids)
+    n = tree_ids(me, L, H, S, mep, ids)
     tree_n = n
-    n = cut_off(me, H, ht, S, P, ids, tree_n, ids)
+    n = cut_off(me, L, H, ht, S, P, ids, tree_n, ids)
     keep = np.empty((n, 3))
     for q in range(n):
         j = seen_at(me, S, ids[q])
         keep[q, 0], keep[q, 1] = S[j].x, S[j].y
-        keep[q, 2] = (me.round - S[j].t) * P.speed + give(me, H, ht, ids[q])
+        keep[q, 2] = (me.round - S[j].t) * P.speed + give(me, L, H, ht, ids[q])
     kept = ids[:n].copy()
     if P.shaped and me.on_path:
         ja, jb = seen_at(me, S, me.parent), seen_at(me, S, me.fparent)
@@ -599,10 +599,10 @@ def motion(me, H, ht, S, P, mep: int, walls):
         me.need = 0.0
         return 0.0, 0.0, keep, kept
     px, py = S[jp].x, S[jp].y
-    t = tugger(me, H, ht, S, P, ids, tree_n, walls)
+    t = tugger(me, L, H, ht, S, P, ids, tree_n, walls)
     me.following = t
     lanes = t == NONE and P.shape != SPIRAL
-    own, ox, oy = _own_goal(me, H, ht, S, P, mep, px, py, lanes, walls)
+    own, ox, oy = _own_goal(me, L, H, ht, S, P, mep, px, py, lanes, walls)
     ja = seen_at(me, S, me.approach) if me.approach != NONE else -1
     if ja >= 0:
         me.need = hypot(S[ja].x, S[ja].y)
@@ -611,7 +611,7 @@ def motion(me, H, ht, S, P, mep: int, walls):
     if t != NONE:
         li = find(H, me.nheard, t)
         if li >= 0:
-            me.need = min(me.need, max(0.0, H[li].need - 0.01))
+            me.need = min(me.need, max(0.0, L[H[li].at].need - 0.01))
     if t == NONE and not own:
         return 0.0, 0.0, keep, kept
     gx, gy = (ox, oy) if own else (0.0, 0.0)
@@ -672,10 +672,10 @@ def fold_stuck(me, P) -> bool:
 
 
 @njit(cache=True)
-def followed(me, H, ht, kept) -> bool:
+def followed(me, L, H, ht, kept) -> bool:
     """Whether a tree neighbour is going round a wall to me."""
     for q in range(len(kept)):
         i = find(H, me.nheard, kept[q])
-        if i >= 0 and ht[i] >= me.round - 1 and H[i].follows == me.sn:
+        if i >= 0 and ht[i] >= me.round - 1 and L[H[i].at].follows == me.sn:
             return True
     return False

@@ -1,11 +1,12 @@
 """The topological sort on one robot's rows (``controllers/sorting``): the paper's
 operations, and the ``slots`` rule's jumps and re-attachments.
 
-Each function takes the robot's own state record ``me``, its heard messages ``H`` (with the
-rounds they were heard, ``ht``), its remembered neighbour positions ``S`` and the shared
-parameters ``P``; the message table is searched in the order the controller's dicts keep,
-so that every tie falls the same way. ``mep`` is the epoch ``msgs`` was taken in at the
-start of the round (``SortingController.step``).
+Each function takes the robot's own state record ``me``, its heard messages (``H``: each
+sender and where its message is in the log ``L``, ``records.HEARD``; ``ht``: the rounds
+they were heard), its remembered neighbour positions ``S`` and the shared parameters
+``P``; the message table is searched in the order the controller's dicts keep, so that
+every tie falls the same way. ``mep`` is the epoch ``msgs`` was taken in at the start of
+the round (``SortingController.step``).
 """
 
 from __future__ import annotations
@@ -81,23 +82,27 @@ def find(T, n: int, sn: int) -> int:
 
 
 @njit(cache=True)
-def msg(me, H, sn: int, mep: int) -> int:
+def msg(me, L, H, sn: int, mep: int) -> int:
     """``msgs.get(sn)``: its message if of the epoch ``msgs`` was taken in."""
     if sn == NONE:
         return -1
     i = find(H, me.nheard, sn)
-    return i if i >= 0 and H[i].epoch == mep else -1
+    return i if i >= 0 and L[H[i].at].epoch == mep else -1
 
 
 @njit(cache=True)
-def fresh(me, H, ht, P, sn: int) -> int:
+def fresh(me, L, H, ht, P, sn: int) -> int:
     """``_fresh``: heard lately, in my epoch, under my root."""
     if sn == NONE:
         return -1
     i = find(H, me.nheard, sn)
     if i < 0:
         return -1
-    if ht[i] >= me.round - P.fresh_rounds and H[i].epoch == me.epoch and my_root(me, H[i]):
+    if (
+        ht[i] >= me.round - P.fresh_rounds
+        and L[H[i].at].epoch == me.epoch
+        and my_root(me, L[H[i].at])
+    ):
         return i
     return -1
 
@@ -111,7 +116,7 @@ def seen_at(me, S, sn: int) -> int:
 
 
 @njit(cache=True)
-def in_reach(me, H, S, P, sn: int, strict: bool, sight: bool) -> bool:
+def in_reach(me, L, H, S, P, sn: int, strict: bool, sight: bool) -> bool:
     j = seen_at(me, S, sn)
     if j < 0:
         return False
@@ -120,11 +125,11 @@ def in_reach(me, H, S, P, sn: int, strict: bool, sight: bool) -> bool:
     age = me.round - S[j].t
     if hypot(S[j].x, S[j].y) + age * P.speed > P.safe_link:
         return False
-    return not (sight and me.sight) or in_sight(me, H, S, P, sn, S[j].x, S[j].y)
+    return not (sight and me.sight) or in_sight(me, L, H, S, P, sn, S[j].x, S[j].y)
 
 
 @njit(cache=True)
-def in_sight(me, H, S, P, sn: int, tx: float, ty: float) -> bool:
+def in_sight(me, L, H, S, P, sn: int, tx: float, ty: float) -> bool:
     wide = 2 * P.radius + P.clearance
     tt = tx * tx + ty * ty
     r2 = P.sense_range**2
@@ -134,7 +139,7 @@ def in_sight(me, H, S, P, sn: int, tx: float, ty: float) -> bool:
         if other == sn or other == me.parent or x * x + y * y > r2:
             continue
         k = find(H, me.nheard, other)
-        if k < 0 or not H[k].on_path:
+        if k < 0 or not L[H[k].at].on_path:
             continue
         t = max(0.0, min(1.0, (x * tx + y * ty) / tt)) if tt > 0 else 0.0
         if hypot(x - t * tx, y - t * ty) < wide:
@@ -143,7 +148,7 @@ def in_sight(me, H, S, P, sn: int, tx: float, ty: float) -> bool:
 
 
 @njit(cache=True)
-def is_above_of(me, H, ht, P, who: int, x: int) -> bool:
+def is_above_of(me, L, H, ht, P, who: int, x: int) -> bool:
     """``who in self._ancestors(x)``."""
     visited = np.empty(me.nheard + 2, np.int64)
     nv = 0
@@ -159,10 +164,10 @@ def is_above_of(me, H, ht, P, who: int, x: int) -> bool:
             return True
         if x == me.sn:
             return False
-        i = fresh(me, H, ht, P, x)
+        i = fresh(me, L, H, ht, P, x)
         if i < 0:
             return False
-        x = H[i].parent
+        x = L[H[i].at].parent
     return False
 
 
@@ -192,9 +197,14 @@ def restart(me, P, epoch: int) -> None:
 
 
 @njit(cache=True)
-def attach(me, P, H, i: int) -> None:
-    me.parent, me.root_v, me.root_s, me.dist = H[i].sn, H[i].root_v, H[i].root_s, H[i].dist + 1
-    me.seq = me.fresh_seq = H[i].seq
+def attach(me, P, L, H, i: int) -> None:
+    me.parent, me.root_v, me.root_s, me.dist = (
+        H[i].sn,
+        L[H[i].at].root_v,
+        L[H[i].at].root_s,
+        L[H[i].at].dist + 1,
+    )
+    me.seq = me.fresh_seq = L[H[i].at].seq
     me.fresh_round = me.round
     me.stale = False
     me.go = True
@@ -205,12 +215,12 @@ def attach(me, P, H, i: int) -> None:
 
 
 @njit(cache=True)
-def newest_seq(me, H, ht, P, pi: int) -> int:
-    best = H[pi].seq
+def newest_seq(me, L, H, ht, P, pi: int) -> int:
+    best = L[H[pi].at].seq
     visited = np.empty(me.nheard + 2, np.int64)
     visited[0], visited[1] = me.sn, H[pi].sn
     nv = 2
-    x = H[pi].parent
+    x = L[H[pi].at].parent
     while x != NONE:
         dup = False
         for v in range(nv):
@@ -220,69 +230,71 @@ def newest_seq(me, H, ht, P, pi: int) -> int:
             break
         visited[nv] = x
         nv += 1
-        i = fresh(me, H, ht, P, x)
+        i = fresh(me, L, H, ht, P, x)
         if i < 0:
             break
-        best = max(best, H[i].seq)
-        x = H[i].parent
+        best = max(best, L[H[i].at].seq)
+        x = L[H[i].at].parent
     return best
 
 
 @njit(cache=True)
-def freshness(me, H, ht, S, P, mep: int) -> None:
+def freshness(me, L, H, ht, S, P, mep: int) -> None:
     pi = -1
     if me.parent == NONE:
         me.seq += 1
     else:
-        pi = fresh(me, H, ht, P, me.parent)
+        pi = fresh(me, L, H, ht, P, me.parent)
         if pi >= 0:
-            me.seq = newest_seq(me, H, ht, P, pi)
+            me.seq = newest_seq(me, L, H, ht, P, pi)
     if me.seq != me.fresh_seq:
         me.fresh_seq, me.fresh_round = me.seq, me.round
     silent = me.round - me.fresh_round
     # cut off where a parent falls silent, and below it once the parent says so
-    me.stale = silent > P.stale_rounds and (pi < 0 or H[pi].stale)
+    me.stale = silent > P.stale_rounds and (pi < 0 or L[H[pi].at].stale)
     if not me.stale or me.round - me.accepted_at <= P.jump_lock:
         return
     best_d, best_sn, best_i = np.inf, NONE, -1
     for i in range(me.nheard):
-        m = H[i]
+        m = L[H[i].at]
         if m.epoch != mep or not m.go or m.stale:
             continue
         if not my_root(me, m):
             continue
-        if not m.seq > me.seq + P.seq_margin or is_above_of(me, H, ht, P, me.sn, m.parent):
+        if not m.seq > me.seq + P.seq_margin or is_above_of(me, L, H, ht, P, me.sn, m.parent):
             continue
-        if not in_reach(me, H, S, P, m.sn, True, False):
+        if not in_reach(me, L, H, S, P, m.sn, True, False):
             continue
         j = seen_at(me, S, m.sn)
         d = hypot(S[j].x, S[j].y)
         if best_i < 0 or d < best_d or (d == best_d and m.sn < best_sn):
             best_d, best_sn, best_i = d, m.sn, i
     if best_i >= 0:
-        attach(me, P, H, best_i)
+        attach(me, P, L, H, best_i)
         me.switches += 1
     elif silent > P.stale_rounds + P.neighbour_timeout:
         restart(me, P, me.epoch + 1)
 
 
 @njit(cache=True)
-def join(me, H, ht, S, P, mep: int) -> bool:
+def join(me, L, H, ht, S, P, mep: int) -> bool:
     """``_join``: a late robot attaches to the nearest live neighbour."""
     going = False
     for i in range(me.nheard):
-        going = going or (H[i].epoch == mep and H[i].go)
+        going = going or (L[H[i].at].epoch == mep and L[H[i].at].go)
     if not going or me.lagging:
         return False
     for i in range(me.nheard):
-        if H[i].epoch == mep and key_lt(me.key_v, me.sn, H[i].root_v, H[i].root_s):
+        if L[H[i].at].epoch == mep and key_lt(
+            me.key_v, me.sn, L[H[i].at].root_v, L[H[i].at].root_s
+        ):
             restart(me, P, me.epoch + 1)
             return True
     me.approach = NONE
     near_d, near_sn = np.inf, NONE
     best_d, best_i, best_sn = np.inf, -1, NONE
     for i in range(me.nheard):
-        m = H[i]
+        m = L[H[i].at]
         if m.epoch != mep or m.stale or not m.go:
             continue
         j = seen_at(me, S, m.sn)
@@ -292,10 +304,10 @@ def join(me, H, ht, S, P, mep: int) -> bool:
         if near_sn == NONE or d < near_d or (d == near_d and m.sn < near_sn):
             near_d, near_sn = d, m.sn
         nearer = best_i < 0 or d < best_d or (d == best_d and m.sn < best_sn)
-        if nearer and in_reach(me, H, S, P, m.sn, True, False):
+        if nearer and in_reach(me, L, H, S, P, m.sn, True, False):
             best_d, best_i, best_sn = d, i, m.sn
     if best_i >= 0:
-        attach(me, P, H, best_i)
+        attach(me, P, L, H, best_i)
         return True
     if near_sn != NONE:
         me.approach = near_sn
@@ -304,19 +316,19 @@ def join(me, H, ht, S, P, mep: int) -> bool:
 
 # ---------------------------------------------------------------- election
 @njit(cache=True)
-def elect(me, H, ht, S, P, mep: int) -> None:
-    pi = msg(me, H, me.parent, mep)
-    if pi >= 0 and H[pi].go and my_root(me, H[pi]):
+def elect(me, L, H, ht, S, P, mep: int) -> None:
+    pi = msg(me, L, H, me.parent, mep)
+    if pi >= 0 and L[H[pi].at].go and my_root(me, L[H[pi].at]):
         me.go = True
         return
     lost = pi < 0 or ht[pi] < me.round - P.fresh_rounds
-    if lost and join(me, H, ht, S, P, mep):
+    if lost and join(me, L, H, ht, S, P, mep):
         return
     if me.round < me.hold:
         return
     bv, bs, bd, bsn = me.key_v, me.sn, 0, NONE
     for i in range(me.nheard):
-        m = H[i]
+        m = L[H[i].at]
         if m.epoch != mep:
             continue
         sn = m.sn
@@ -339,7 +351,7 @@ def elect(me, H, ht, S, P, mep: int) -> None:
     kids_complete = True
     heard = 0
     for i in range(me.nheard):
-        m = H[i]
+        m = L[H[i].at]
         if m.epoch != mep:
             continue
         heard += 1
@@ -353,7 +365,7 @@ def elect(me, H, ht, S, P, mep: int) -> None:
                 kids_complete = False
     me.sub_v, me.sub_s = sv, ss
     if P.shaped:
-        count_robots(me, H, ht, mep)
+        count_robots(me, L, H, ht, mep)
     aligned = me.has_theta or not P.slots  # slots: frames aligned first
     me.complete = agree and aligned and me.stable >= P.settle_rounds and kids_complete
     if me.parent == NONE and me.complete and heard > 0:
@@ -365,7 +377,7 @@ def elect(me, H, ht, S, P, mep: int) -> None:
 
 # ----------------------------------------------------------- feedback tree
 @njit(cache=True)
-def count_robots(me, H, ht, mep: int) -> None:
+def count_robots(me, L, H, ht, mep: int) -> None:
     """``_count``: robots in my subtree, the count copied down from the root (which takes
     a size that stood still long enough), and the word of strays (path robots far from
     their slots), the freshest heard this round from my children and the path robots
@@ -374,7 +386,7 @@ def count_robots(me, H, ht, mep: int) -> None:
     far = not me.has_est or (hypot(me.est_x, me.est_y) > STRAY and me.stray_wait < STRAY_STUCK)
     word = STRAY_WORD if me.on_path and me.parent != NONE and far else 0
     for i in range(me.nheard):
-        m = H[i]
+        m = L[H[i].at]
         if my_child(me, m, mep):
             size += m.size
         heard_now = m.stray_word > word and m.epoch == mep and my_root(me, m) and ht[i] == me.round
@@ -389,15 +401,15 @@ def count_robots(me, H, ht, mep: int) -> None:
         if me.round - me.size_since >= settle:
             me.count = me.size
     else:
-        pi = msg(me, H, me.parent, mep)
-        if pi >= 0 and H[pi].count > 0:
-            me.count = H[pi].count
-            if H[pi].has_heading:
-                me.has_heading, me.heading = True, H[pi].heading
+        pi = msg(me, L, H, me.parent, mep)
+        if pi >= 0 and L[H[pi].at].count > 0:
+            me.count = L[H[pi].at].count
+            if L[H[pi].at].has_heading:
+                me.has_heading, me.heading = True, L[H[pi].at].heading
 
 
 @njit(cache=True)
-def feedback(me, H, ht, P, mep: int) -> None:
+def feedback(me, L, H, ht, P, mep: int) -> None:
     sv, ss = me.key_v, me.sn
     me.has_children = False
     # ``_grandchildren``: the largest subtree maximum below each child (``below_v[j]``,
@@ -409,7 +421,7 @@ def feedback(me, H, ht, P, mep: int) -> None:
     below_v = np.zeros(nb)
     below_s = np.zeros(nb, np.int64)
     for i in range(me.nheard):
-        m = H[i]
+        m = L[H[i].at]
         if my_child(me, m, mep):
             me.has_children = True
             if P.shaped:
@@ -419,7 +431,7 @@ def feedback(me, H, ht, P, mep: int) -> None:
                 sv, ss = m.sub_v, m.sub_s
     if P.shaped:  # heard this round, naming a child as parent
         for i in range(me.nheard):
-            m = H[i]
+            m = L[H[i].at]
             if not (ht[i] == me.round and m.epoch == mep and my_root(me, m)):
                 continue
             for j in range(nk):
@@ -435,21 +447,21 @@ def feedback(me, H, ht, P, mep: int) -> None:
         me.gmax_v, me.gmax_s = sv, ss
         me.dist = 0
     else:
-        pi = msg(me, H, me.parent, mep)
+        pi = msg(me, L, H, me.parent, mep)
         if pi >= 0:
-            if key_lt(H[pi].gmax_v, H[pi].gmax_s, sv, ss):
+            if key_lt(L[H[pi].at].gmax_v, L[H[pi].at].gmax_s, sv, ss):
                 me.gmax_v, me.gmax_s = sv, ss
             else:
-                me.gmax_v, me.gmax_s = H[pi].gmax_v, H[pi].gmax_s
-            me.dist = H[pi].dist + 1
+                me.gmax_v, me.gmax_s = L[H[pi].at].gmax_v, L[H[pi].at].gmax_s
+            me.dist = L[H[pi].at].dist + 1
     me.on_path = me.sub_v == me.gmax_v and me.sub_s == me.gmax_s
     if P.shaped:
-        count_robots(me, H, ht, mep)
+        count_robots(me, L, H, ht, mep)
     me.fparent = NONE
     if me.on_path and not (me.key_v == me.gmax_v and me.sn == me.gmax_s):
         j = 0  # children come in the order ``kids`` holds them
         for i in range(me.nheard):
-            m = H[i]
+            m = L[H[i].at]
             if not my_child(me, m, mep):
                 continue
             mine = m.sub_v == me.gmax_v and m.sub_s == me.gmax_s
@@ -462,9 +474,9 @@ def feedback(me, H, ht, P, mep: int) -> None:
 
 # -------------------------------------------------------------- operations
 @njit(cache=True)
-def peer(me, H, sn: int, mep: int) -> int:
-    i = msg(me, H, sn, mep)
-    if i >= 0 and H[i].go and my_root(me, H[i]):
+def peer(me, L, H, sn: int, mep: int) -> int:
+    i = msg(me, L, H, sn, mep)
+    if i >= 0 and L[H[i].at].go and my_root(me, L[H[i].at]):
         return i
     return -1
 
@@ -478,10 +490,10 @@ def _names(tug, n: int, sn: int) -> bool:
 
 
 @njit(cache=True)
-def is_tugger(me, H, ht, i: int) -> bool:
+def is_tugger(me, L, H, ht, i: int) -> bool:
     """Whether heard message ``i`` says I hold its sender back, from a sender with farther
     to go than I have (``_tuggers``)."""
-    m = H[i]
+    m = L[H[i].at]
     if ht[i] < me.round - 1 or m.epoch != me.epoch:
         return False
     if not (m.need > me.need or (m.need == me.need and key_lt(me.key_v, me.sn, m.key_v, m.sn))):
@@ -490,41 +502,41 @@ def is_tugger(me, H, ht, i: int) -> bool:
 
 
 @njit(cache=True)
-def names_me(me, H) -> bool:
+def names_me(me, L, H) -> bool:
     """A message I hold names me as parent (any epoch, any root)."""
     found = False
     for i in range(me.nheard):
-        found = found or H[i].parent == me.sn
+        found = found or L[H[i].at].parent == me.sn
     return found
 
 
 @njit(cache=True)
-def may_jump(me, H, P) -> bool:
+def may_jump(me, L, H, P) -> bool:
     """``_may_jump``: off the path by every sign I have."""
     if me.on_path or me.off_path < 3:
         return False
     if me.round - me.accepted_at <= P.jump_lock:
         return False
     for i in range(me.nheard):
-        m = H[i]
+        m = L[H[i].at]
         if m.parent == me.sn and (m.on_path or (m.sub_v == me.gmax_v and m.sub_s == me.gmax_s)):
             return False
     return True
 
 
 @njit(cache=True)
-def jump(me, H, ht, S, P, mep: int, pi: int) -> int:
+def jump(me, L, H, ht, S, P, mep: int, pi: int) -> int:
     """``_jump``: the path robot to jump to, NONE if none (``pi``: my parent's peer row)."""
-    if not may_jump(me, H, P):
+    if not may_jump(me, L, H, P):
         return NONE
     best = bracket = -1
     for k in range(me.nheard):
-        if H[k].epoch != mep:
+        if L[H[k].at].epoch != mep:
             continue
-        i = fresh(me, H, ht, P, H[k].sn)
+        i = fresh(me, L, H, ht, P, H[k].sn)
         if i < 0:
             continue
-        m = H[i]
+        m = L[H[i].at]
         if not (m.go and m.on_path and key_lt(m.key_v, m.sn, me.key_v, me.sn)):
             continue
         if m.sn == me.parent or m.requesting:
@@ -533,31 +545,39 @@ def jump(me, H, ht, S, P, mep: int, pi: int) -> int:
             continue  # about to be repaired
         if behind(m):
             continue  # behind a descent: to leave, not to grow
-        if not in_reach(me, H, S, P, m.sn, True, True):
+        if not in_reach(me, L, H, S, P, m.sn, True, True):
             continue
-        if is_above_of(me, H, ht, P, me.sn, m.parent):
+        if is_above_of(me, L, H, ht, P, me.sn, m.parent):
             continue
         brackets_me = m.succ and key_lt(me.key_v, me.sn, m.succ_v, m.succ_s)
-        if brackets_me and (bracket < 0 or key_lt(H[bracket].key_v, H[bracket].sn, m.key_v, m.sn)):
+        if brackets_me and (
+            bracket < 0 or key_lt(L[H[bracket].at].key_v, H[bracket].sn, m.key_v, m.sn)
+        ):
             bracket = i
-        if best < 0 or key_lt(H[best].key_v, H[best].sn, m.key_v, m.sn):
+        if best < 0 or key_lt(L[H[best].at].key_v, H[best].sn, m.key_v, m.sn):
             best = i
     if bracket >= 0:
         best = bracket
     if best < 0:
         return NONE
-    b = H[best]
-    parent_ok = pi >= 0 and H[pi].on_path and key_lt(H[pi].key_v, H[pi].sn, me.key_v, me.sn)
-    parent_ok = parent_ok and not behind(H[pi])
-    if parent_ok and not key_lt(H[pi].key_v, H[pi].sn, b.key_v, b.sn):
+    b = L[H[best].at]
+    parent_ok = (
+        pi >= 0 and L[H[pi].at].on_path and key_lt(L[H[pi].at].key_v, H[pi].sn, me.key_v, me.sn)
+    )
+    parent_ok = parent_ok and not behind(L[H[pi].at])
+    if parent_ok and not key_lt(L[H[pi].at].key_v, H[pi].sn, b.key_v, b.sn):
         return NONE  # my parent is already the nearest below me that I can reach
-    if parent_ok and H[pi].succ and key_lt(me.key_v, me.sn, H[pi].succ_v, H[pi].succ_s):
+    if (
+        parent_ok
+        and L[H[pi].at].succ
+        and key_lt(me.key_v, me.sn, L[H[pi].at].succ_v, L[H[pi].at].succ_s)
+    ):
         return NONE  # I am where I belong
     return b.sn
 
 
 @njit(cache=True)
-def reattach(me, H, ht, S, P, mep: int) -> int:
+def reattach(me, L, H, ht, S, P, mep: int) -> int:
     """``_reattach``: the max that holds its parent back (on the line), a robot leaving the
     path, or a branch robot tied to its parent across a ring or a square, takes the
     nearest other robot it can reach as parent (on its own side of the shape); NONE: none."""
@@ -570,23 +590,23 @@ def reattach(me, H, ht, S, P, mep: int) -> int:
     tugged = False
     if anchored_max and not (leaving or tied):
         i = find(H, me.nheard, me.parent)
-        tugged = i >= 0 and is_tugger(me, H, ht, i)
+        tugged = i >= 0 and is_tugger(me, L, H, ht, i)
     if not (leaving or tied or tugged):
         return NONE
     if me.has_children or me.round - me.accepted_at <= P.jump_lock:
         return NONE
-    if names_me(me, H):
+    if names_me(me, L, H):
         return NONE
     best_d, best_sn = np.inf, NONE
     for i in range(me.nheard):
-        m = H[i]
+        m = L[H[i].at]
         if m.epoch != mep or m.sn == me.parent:
             continue
         if not (m.go and my_root(me, m)) or m.stale or m.requesting or m.parent == NONE:
             continue
         if leaving and ((m.key_v == m.gmax_v and m.sn == m.gmax_s) or m.leaving):
             continue
-        if not in_reach(me, H, S, P, m.sn, True, False):
+        if not in_reach(me, L, H, S, P, m.sn, True, False):
             continue
         j = seen_at(me, S, m.sn)
         if tied and across(me, P, S[j].x, S[j].y):
@@ -604,16 +624,16 @@ def behind(m) -> bool:
 
 
 @njit(cache=True)
-def gives_way(me, H, ht, S, P, gi: int) -> bool:
+def gives_way(me, L, H, ht, S, P, gi: int) -> bool:
     """``_yield``: on a shape, my parent and its parent (row ``gi``) both above me, I
     leave my parent's deletion to my path successor, which deletes me instead."""
-    if not P.shaped or not key_lt(me.key_v, me.sn, H[gi].key_v, H[gi].sn):
+    if not P.shaped or not key_lt(me.key_v, me.sn, L[H[gi].at].key_v, H[gi].sn):
         return False
     if me.fparent == NONE:
         return False
-    fi = fresh(me, H, ht, P, me.fparent)
+    fi = fresh(me, L, H, ht, P, me.fparent)
     jp, jc = seen_at(me, S, me.parent), seen_at(me, S, me.fparent)
-    if fi < 0 or not H[fi].on_path or jp < 0 or jc < 0:
+    if fi < 0 or not L[H[fi].at].on_path or jp < 0 or jc < 0:
         return False
     gap = hypot(S[jp].x - S[jc].x, S[jp].y - S[jc].y)
     return gap + 2 * P.speed <= P.safe_link
@@ -625,35 +645,37 @@ def detour_done(me) -> bool:
 
 
 @njit(cache=True)
-def candidates(me, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
+def candidates(me, L, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
     """``_candidates`` into ``ops`` / ``targets``, in order of preference; their count."""
     k = 0
-    pi = peer(me, H, me.parent, mep)
+    pi = peer(me, L, H, me.parent, mep)
     if me.detour > 0:  # on my own way round: back on the path only at my slot
         if strict and detour_done(me):
-            t = jump(me, H, ht, S, P, mep, pi)
+            t = jump(me, L, H, ht, S, P, mep, pi)
             if t != NONE:
                 ops[0], targets[0] = JUMP, t
                 return 1
         return 0
     if P.slots and strict:
-        t = reattach(me, H, ht, S, P, mep)
+        t = reattach(me, L, H, ht, S, P, mep)
         if t != NONE:
             ops[0], targets[0] = REATTACH, t
             return 1
-        t = jump(me, H, ht, S, P, mep, pi)
+        t = jump(me, L, H, ht, S, P, mep, pi)
         if t != NONE:
             ops[k], targets[k] = JUMP, t
             k += 1
-    if pi < 0 or not H[pi].on_path:
+    if pi < 0 or not L[H[pi].at].on_path:
         return k
-    pv, ps = H[pi].key_v, H[pi].sn
-    gi = peer(me, H, H[pi].parent, mep) if H[pi].parent != NONE else -1
-    grand_ok = gi >= 0 and H[gi].on_path and in_reach(me, H, S, P, H[gi].sn, strict, True)
+    pv, ps = L[H[pi].at].key_v, H[pi].sn
+    gi = peer(me, L, H, L[H[pi].at].parent, mep) if L[H[pi].at].parent != NONE else -1
+    grand_ok = gi >= 0 and L[H[gi].at].on_path and in_reach(me, L, H, S, P, H[gi].sn, strict, True)
     if me.on_path:
-        wrong = key_lt(pv, ps, H[gi].key_v, H[gi].sn) if gi >= 0 else False
+        wrong = key_lt(pv, ps, L[H[gi].at].key_v, H[gi].sn) if gi >= 0 else False
         above = key_lt(me.key_v, me.sn, pv, ps)  # my parent above me: unless I give way
-        if grand_ok and (wrong or H[pi].leaving or (above and not gives_way(me, H, ht, S, P, gi))):
+        if grand_ok and (
+            wrong or L[H[pi].at].leaving or (above and not gives_way(me, L, H, ht, S, P, gi))
+        ):
             ops[k], targets[k] = DELETE, H[gi].sn
             k += 1
         # insertions, largest key first; none that would sit behind a descent
@@ -661,32 +683,34 @@ def candidates(me, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
         while True:
             bi = -1
             for i in range(me.nheard):
-                s = H[i]
+                s = L[H[i].at]
                 if s.epoch != mep or s.sn == me.sn or s.parent != me.parent or not s.go:
                     continue
                 if not my_root(me, s) or s.on_path:
                     continue
                 if not (key_lt(pv, ps, s.key_v, s.sn) and key_lt(s.key_v, s.sn, me.key_v, me.sn)):
                     continue
-                if H[pi].has_top and key_lt(s.key_v, s.sn, H[pi].top_v, H[pi].top_s):
+                if L[H[pi].at].has_top and key_lt(
+                    s.key_v, s.sn, L[H[pi].at].top_v, L[H[pi].at].top_s
+                ):
                     continue
                 if not key_lt(s.key_v, s.sn, last_v, last_s) and last_v != np.inf:
                     continue
-                if bi < 0 or key_lt(H[bi].key_v, H[bi].sn, s.key_v, s.sn):
+                if bi < 0 or key_lt(L[H[bi].at].key_v, H[bi].sn, s.key_v, s.sn):
                     bi = i
             if bi < 0:
                 break
-            last_v, last_s = H[bi].key_v, H[bi].sn
-            if in_reach(me, H, S, P, H[bi].sn, strict, True):
+            last_v, last_s = L[H[bi].at].key_v, H[bi].sn
+            if in_reach(me, L, H, S, P, H[bi].sn, strict, True):
                 ops[k], targets[k] = INSERT, H[bi].sn
                 k += 1
     else:
-        if grand_ok and (key_lt(me.key_v, me.sn, pv, ps) or H[pi].leaving):
+        if grand_ok and (key_lt(me.key_v, me.sn, pv, ps) or L[H[pi].at].leaving):
             ops[k], targets[k] = NAV_MIN, H[gi].sn
             k += 1
         if key_lt(pv, ps, me.key_v, me.sn):
             for i in range(me.nheard):
-                s = H[i]
+                s = L[H[i].at]
                 if s.epoch != mep or s.sn == me.sn or s.parent != me.parent or not s.go:
                     continue
                 if not my_root(me, s):
@@ -694,7 +718,7 @@ def candidates(me, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
                 if (
                     s.on_path
                     and key_lt(s.key_v, s.sn, me.key_v, me.sn)
-                    and in_reach(me, H, S, P, s.sn, strict, True)
+                    and in_reach(me, L, H, S, P, s.sn, strict, True)
                 ):
                     ops[k], targets[k] = NAV_MAX, s.sn
                     k += 1
@@ -702,22 +726,22 @@ def candidates(me, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
 
 
 @njit(cache=True)
-def choose(me, H, ht, S, P, mep: int):
+def choose(me, L, H, ht, S, P, mep: int):
     """``_choose``: (found, op, target); sets ``approach`` to a partner out of reach."""
     ops = np.empty(me.nheard + 2, np.int64)
     targets = np.empty(me.nheard + 2, np.int64)
-    k = candidates(me, H, ht, S, P, mep, True, ops, targets)
+    k = candidates(me, L, H, ht, S, P, mep, True, ops, targets)
     for c in range(k):
-        ti = msg(me, H, targets[c], mep)
-        if ti >= 0 and not H[ti].requesting:
+        ti = msg(me, L, H, targets[c], mep)
+        if ti >= 0 and not L[H[ti].at].requesting:
             return True, ops[c], targets[c]
     if me.sight:
         # ``_blocked``: held up only by the line-of-sight rule, go ahead after a while
         me.sight = False
-        k = candidates(me, H, ht, S, P, mep, True, ops, targets)
+        k = candidates(me, L, H, ht, S, P, mep, True, ops, targets)
         first = -1
         for c in range(k):
-            if not H[msg(me, H, targets[c], mep)].requesting:
+            if not L[H[msg(me, L, H, targets[c], mep)].at].requesting:
                 first = c
                 break
         if first < 0:
@@ -729,47 +753,47 @@ def choose(me, H, ht, S, P, mep: int):
             else:
                 me.sight_wait = 0
                 return True, ops[first], targets[first]
-    k = candidates(me, H, ht, S, P, mep, False, ops, targets)
+    k = candidates(me, L, H, ht, S, P, mep, False, ops, targets)
     if k > 0:
         me.approach = targets[0]
-    elif at_descent(me, H, ht, S, P):
+    elif at_descent(me, L, H, ht, S, P):
         me.approach = me.parent
     return False, 0, NONE
 
 
 @njit(cache=True)
-def at_descent(me, H, ht, S, P) -> bool:
+def at_descent(me, L, H, ht, S, P) -> bool:
     """``_at_descent``: on a shape, a path robot below its parent, or after a parent behind
     a descent, closes in on its parent, so that the junction's deletions are in reach."""
     if not (P.shaped and me.on_path) or me.parent == NONE:
         return False
-    pi = fresh(me, H, ht, P, me.parent)
+    pi = fresh(me, L, H, ht, P, me.parent)
     j = seen_at(me, S, me.parent)
-    if pi < 0 or not H[pi].on_path or j < 0:
+    if pi < 0 or not L[H[pi].at].on_path or j < 0:
         return False
-    at = key_lt(me.key_v, me.sn, H[pi].key_v, H[pi].sn) or behind(H[pi])
+    at = key_lt(me.key_v, me.sn, L[H[pi].at].key_v, H[pi].sn) or behind(L[H[pi].at])
     return at and hypot(S[j].x, S[j].y) > P.safe_link / 3
 
 
 @njit(cache=True)
-def valid(me, H, ht, S, P, mep: int, op: int, target: int) -> bool:
+def valid(me, L, H, ht, S, P, mep: int, op: int, target: int) -> bool:
     if op == REATTACH:
-        i = fresh(me, H, ht, P, target)
-        return i >= 0 and H[i].go and in_reach(me, H, S, P, target, True, False)
+        i = fresh(me, L, H, ht, P, target)
+        return i >= 0 and L[H[i].at].go and in_reach(me, L, H, S, P, target, True, False)
     if op == JUMP:  # still off the path, and the target still a path robot below me
-        i = fresh(me, H, ht, P, target)
+        i = fresh(me, L, H, ht, P, target)
         return (
-            may_jump(me, H, P)
+            may_jump(me, L, H, P)
             and i >= 0
-            and H[i].on_path
-            and key_lt(H[i].key_v, H[i].sn, me.key_v, me.sn)
-            and not behind(H[i])
-            and in_reach(me, H, S, P, target, True, False)
-            and not is_above_of(me, H, ht, P, me.sn, H[i].parent)
+            and L[H[i].at].on_path
+            and key_lt(L[H[i].at].key_v, H[i].sn, me.key_v, me.sn)
+            and not behind(L[H[i].at])
+            and in_reach(me, L, H, S, P, target, True, False)
+            and not is_above_of(me, L, H, ht, P, me.sn, L[H[i].at].parent)
         )
     ops = np.empty(me.nheard + 2, np.int64)
     targets = np.empty(me.nheard + 2, np.int64)
-    k = candidates(me, H, ht, S, P, mep, True, ops, targets)
+    k = candidates(me, L, H, ht, S, P, mep, True, ops, targets)
     found = False
     for c in range(k):
         found = found or (ops[c] == op and targets[c] == target)
@@ -777,13 +801,13 @@ def valid(me, H, ht, S, P, mep: int, op: int, target: int) -> bool:
 
 
 @njit(cache=True)
-def can_accept(me, H, ht, S, P, mep: int, i: int) -> bool:
-    m = H[i]
+def can_accept(me, L, H, ht, S, P, mep: int, i: int) -> bool:
+    m = L[H[i].at]
     if not (m.go and my_root(me, m)) or m.sn == me.parent:
         return False
     if me.leaving > 0 or me.detour > 0:  # I am to be a leaf: no new children
         return False
-    if not in_reach(me, H, S, P, m.sn, True, False):
+    if not in_reach(me, L, H, S, P, m.sn, True, False):
         return False
     op = m.request_op
     if op == REATTACH:
@@ -799,23 +823,23 @@ def can_accept(me, H, ht, S, P, mep: int, i: int) -> bool:
             and key_lt(me.key_v, me.sn, m.key_v, m.sn)
             and m.sn != me.parent
             and m.sn != me.fparent
-            and not is_above_of(me, H, ht, P, m.sn, me.parent)
+            and not is_above_of(me, L, H, ht, P, m.sn, me.parent)
         )
     if op in (DELETE, NAV_MIN):
-        pi = msg(me, H, m.parent, mep)
-        return pi >= 0 and H[pi].parent == me.sn and not H[pi].requesting
+        pi = msg(me, L, H, m.parent, mep)
+        return pi >= 0 and L[H[pi].at].parent == me.sn and not L[H[pi].at].requesting
     return False
 
 
 @njit(cache=True)
-def handshake(me, H, ht, S, P, mep: int, draws) -> None:
+def handshake(me, L, H, ht, S, P, mep: int, draws) -> None:
     switched = False
     if me.req:
-        ti = msg(me, H, me.req_target, mep)
-        if ti >= 0 and H[ti].accept_to == me.sn and H[ti].accept_id == me.req_rid:
+        ti = msg(me, L, H, me.req_target, mep)
+        if ti >= 0 and L[H[ti].at].accept_to == me.sn and L[H[ti].at].accept_id == me.req_rid:
             me.req = False
-            safe = not is_above_of(me, H, ht, P, me.sn, H[ti].parent)
-            if safe and valid(me, H, ht, S, P, mep, me.req_op, me.req_target):
+            safe = not is_above_of(me, L, H, ht, P, me.sn, L[H[ti].at].parent)
+            if safe and valid(me, L, H, ht, S, P, mep, me.req_op, me.req_target):
                 me.parent = me.req_target
                 me.switches += 1
                 switched = True
@@ -831,8 +855,8 @@ def handshake(me, H, ht, S, P, mep: int, draws) -> None:
             me.quiet_until = me.round + 1 + draws[me.draw]
             me.draw += 1
     if me.acc:
-        ci = msg(me, H, me.acc_child, mep)
-        gone = ci < 0 or H[ci].request_to != me.sn or H[ci].request_id != me.acc_rid
+        ci = msg(me, L, H, me.acc_child, mep)
+        gone = ci < 0 or L[H[ci].at].request_to != me.sn or L[H[ci].at].request_id != me.acc_rid
         if gone or me.round - me.acc_since > 4 * P.handshake_timeout:
             me.acc = False
     if switched or me.req or me.acc:
@@ -842,30 +866,30 @@ def handshake(me, H, ht, S, P, mep: int, draws) -> None:
         # branch robots
         ops = np.empty(me.nheard + 2, np.int64)
         targets = np.empty(me.nheard + 2, np.int64)
-        k = candidates(me, H, ht, S, P, mep, True, ops, targets)
+        k = candidates(me, L, H, ht, S, P, mep, True, ops, targets)
         own = False
         for c in range(k):
             own = own or ops[c] == DELETE or (ops[c] == INSERT and P.shaped)
         if own:
-            found, op, target = choose(me, H, ht, S, P, mep)
+            found, op, target = choose(me, L, H, ht, S, P, mep)
             if found:
                 me.req, me.req_target, me.req_op = True, target, op
                 me.req_rid = me.req_since = me.round
                 return
     best = -1
     for i in range(me.nheard):
-        m = H[i]
+        m = L[H[i].at]
         if m.epoch != mep or m.request_to != me.sn:
             continue
         if best >= 0 and H[best].sn < m.sn:
             continue
-        if can_accept(me, H, ht, S, P, mep, i):
+        if can_accept(me, L, H, ht, S, P, mep, i):
             best = i
     if best >= 0:
         me.acc, me.acc_child, me.acc_rid, me.acc_since = (
             True,
             H[best].sn,
-            H[best].request_id,
+            L[H[best].at].request_id,
             me.round,
         )
         me.accepted_at = me.round
@@ -873,7 +897,7 @@ def handshake(me, H, ht, S, P, mep: int, draws) -> None:
     me.approach = NONE
     if me.round < me.quiet_until or me.parent == NONE:
         return
-    found, op, target = choose(me, H, ht, S, P, mep)
+    found, op, target = choose(me, L, H, ht, S, P, mep)
     if found:
         me.req, me.req_target, me.req_op = True, target, op
         me.req_rid = me.req_since = me.round
