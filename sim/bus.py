@@ -96,6 +96,11 @@ class Bus:
             batch[:] = [(s, m) for s, m in batch if s != rid]
 
 
+def _raw(records: np.ndarray) -> np.ndarray:
+    """Rows of records as rows of bytes, a view."""
+    return records.view(np.uint8).reshape(len(records), records.dtype.itemsize)
+
+
 @dataclass(frozen=True)
 class RecordDelivery:
     inbox: np.ndarray  # every delivered copy as its row in ``log``, grouped by receiver index
@@ -158,7 +163,8 @@ class RecordBus(Bus):
         if len(records) > self.width:
             self._widen(max(len(records), 2 * self.width))
         slot = self._round % self.slots
-        self.log[slot * self.width : slot * self.width + len(records)] = records
+        rows = self.log[slot * self.width : slot * self.width + len(records)]
+        _raw(rows)[:] = _raw(records)  # as bytes: numpy copies records field by field
         self._senders[slot] = np.asarray(ids, dtype=np.int64)
         self._sent[slot] = self._round
 

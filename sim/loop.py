@@ -402,10 +402,12 @@ class Simulation:
         assert self.engine is not None and isinstance(self.bus, RecordBus)
         delivery = self.bus.deliver_records(ids, pairs[comm])
         sensed = self._sense(ids, pos, heads, pairs, heard_mask(pairs, comm, delivery.edges))
-        walls = self._sense_walls(pos, heads)
-        counts = [len(w) for w in walls]
+        walls = self._walls_near(pos, heads)
+        counts = np.zeros(len(ids), np.intp)
+        for i, segs in walls.items():
+            counts[i] = len(segs)
         wall_ptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.intp)
-        flat = [(*g.a, *g.b) for w in walls for g in w]
+        flat = [(*g.a, *g.b) for i in sorted(walls) for g in walls[i]]
         wall_xy = np.array(flat, dtype=float).reshape(-1, 4)
         t1 = time.perf_counter()
         steps, waited = self.engine.round(ids, delivery, sensed, wall_xy, wall_ptr)
@@ -415,11 +417,18 @@ class Simulation:
 
     def _sense_walls(self, pos: np.ndarray, heads: np.ndarray) -> list[list[Segment]]:
         """Boundary and obstacle edges within sense range, in each robot's own frame."""
+        near = self._walls_near(pos, heads)
+        return [near.get(i, []) for i in range(len(pos))]
+
+    def _walls_near(self, pos: np.ndarray, heads: np.ndarray) -> dict[int, list[Segment]]:
+        """``_sense_walls`` for the robots that sense any, by row: in a big swarm most
+        robots are far from every wall."""
         segs = self._segments
         reach = self.params.hardware.sense_range
         near = obstacles.distance_to_segments(pos, segs) <= reach
-        out: list[list[Segment]] = [[] for _ in range(len(pos))]
+        out: dict[int, list[Segment]] = {}
         for i in np.flatnonzero(near.any(axis=1)).tolist():
+            out[i] = []
             c, s = math.cos(-heads[i]), math.sin(-heads[i])
             for x1, y1, x2, y2 in obstacles.clip_to_disc(pos[i], segs[near[i]], reach).tolist():
                 a = (x1 - pos[i, 0], y1 - pos[i, 1])
