@@ -13,6 +13,7 @@ from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 
 from controllers.messages import Message
 from sim.sensing import grouped
@@ -108,32 +109,40 @@ class RecordDelivery:
     src: np.ndarray
     dst: np.ndarray
     edges: np.ndarray  # as in ``Delivery``
-    log: np.ndarray  # the messages sent lately (``RecordBus``)
-    width: int  # rows a round takes in ``log``
+    log: np.ndarray  # the messages sent lately, and those still referred to (``RecordBus``)
+
+
+PACK = 8  # rounds between packings of the log's archive
 
 
 class RecordBus(Bus):
     """The same bus for messages that are rows of a structured array (``controllers/arrays``):
     the same copies are delivered and lost, with the same random draws.
 
-    A copy is delivered as the row of its message in ``log``, which keeps what was sent
-    in each of the last ``delay + 1 + keep`` rounds, a slot of ``width`` rows a round: a
-    receiver refers to the message rather than copying it (``records.HEARD``), so ``keep``
-    must cover as long as a receiver may hold on to what it heard. ``width`` doubles when
-    a round's messages outgrow it, and the rows of the log move with it (``moved``).
+    A copy is delivered as the row of its message in ``log``: a receiver refers to the
+    message rather than copying it (``records.HEARD``), as the object controllers share
+    one ``Message``. The log keeps what was sent in each of the last ``delay + 2`` rounds,
+    a slot of ``width`` rows a round, and after the slots an archive: before a slot is
+    sent into again, the messages in it that some robot still refers to move to the
+    archive (``keep``), which is packed every ``PACK`` rounds. A robot remembers a sender
+    for the neighbour timeout, but hears most of its senders every round, so the archive
+    holds a few messages a robot where thirty rounds of messages would be thirty.
     """
 
-    def __init__(
-        self, drop: float, delay: int, rng: np.random.Generator, dtype: np.dtype, keep: int
-    ) -> None:
+    def __init__(self, drop: float, delay: int, rng: np.random.Generator, dtype: np.dtype):
         super().__init__(drop, delay, rng)
         self.dtype = dtype
-        self.slots = delay + 1 + keep
+        self.slots = delay + 2
         self.width = 0
+        self.archived = 0  # rows of the archive in use
         self.log = np.zeros(0, dtype)
         self._senders = [np.empty(0, np.int64) for _ in range(self.slots)]
         self._sent = np.full(self.slots, -1, np.int64)  # the round each slot was sent in
         self._round = 0  # rounds delivered
+
+    @property
+    def _base(self) -> int:
+        return self.slots * self.width
 
     def deliver_records(self, ids: list[int], pairs: np.ndarray) -> RecordDelivery:
         self._round += 1
@@ -144,9 +153,8 @@ class RecordBus(Bus):
         senders = self._senders[slot] if due >= 0 and self._sent[slot] == due else none
         if len(senders) == 0 or len(pairs) == 0:
             return RecordDelivery(
-                none.astype(np.int64), np.zeros(n + 1, np.intp), none, none, none, self.log,
-                self.width,
-            )  # fmt: skip
+                none.astype(np.int64), np.zeros(n + 1, np.intp), none, none, none, self.log
+            )
         id_arr = np.asarray(ids, dtype=np.int64)
         order = np.argsort(senders, kind="stable")
         at = np.searchsorted(senders[order], id_arr)
@@ -156,29 +164,103 @@ class RecordBus(Bus):
         src, dst, edges = self._on_air(has, pairs)
         by, ptr = grouped(dst, n)
         inbox = slot * self.width + row[src[by]].astype(np.int64)
-        return RecordDelivery(inbox, ptr, src, dst, edges, self.log, self.width)
+        return RecordDelivery(inbox, ptr, src, dst, edges, self.log)
+
+    def keep(self, refs: np.ndarray, start: np.ndarray, count: np.ndarray, sending: int) -> None:
+        """Before ``sending`` messages go into the next slot: the messages robots still
+        refer to (``refs[start[k]:start[k] + count[k]]`` for each robot ``k``, rewritten
+        in place) stay in the log, moved where the log has grown or they are archived."""
+        if sending > self.width:
+            self._widen(max(sending, 2 * self.width), refs, start, count)
+        slot = self._round % self.slots
+        if self._sent[slot] < 0 or self.width == 0:
+            return
+        if len(self.log) - self._base - self.archived < self.width:
+            self._grow(max(2 * (len(self.log) - self._base), self.archived + self.width))
+        lo = slot * self.width
+        self.archived = _archive(
+            refs, start, count, self.log, lo, lo + self.width, self._base, self.archived
+        )
+        if self._round % PACK == 0:
+            self.archived = _pack(refs, start, count, self.log, self._base, self.archived)
 
     def send_records(self, ids: list[int], records: np.ndarray) -> None:
         self.sent += len(records)
         if len(records) > self.width:
-            self._widen(max(len(records), 2 * self.width))
+            raise ValueError("keep() widens the log for the messages about to be sent")
         slot = self._round % self.slots
         rows = self.log[slot * self.width : slot * self.width + len(records)]
         _raw(rows)[:] = _raw(records)  # as bytes: numpy copies records field by field
         self._senders[slot] = np.asarray(ids, dtype=np.int64)
         self._sent[slot] = self._round
 
-    def _widen(self, width: int) -> None:
-        old, self.width = self.width, width
-        log = np.zeros(self.slots * width, self.dtype)
-        for k in range(self.slots * (old > 0)):
-            log[k * width : k * width + old] = self.log[k * old : (k + 1) * old]
+    def _grow(self, archive: int) -> None:
+        log = np.zeros(self._base + archive, self.dtype)
+        _raw(log)[: len(self.log)] = _raw(self.log)
         self.log = log
 
-    @staticmethod
-    def moved(rows: np.ndarray, old: int, new: int) -> np.ndarray:
-        """Where rows of a log ``old`` wide are in one ``new`` wide."""
-        return rows if old == 0 else rows // old * new + rows % old
+    def _widen(self, width: int, refs, start, count) -> None:
+        old, base = self.width, self._base
+        self.width = width
+        log = np.zeros(self.slots * width + max(width, self.archived), self.dtype)
+        for k in range(self.slots * (old > 0)):
+            _raw(log)[k * width : k * width + old] = _raw(self.log)[k * old : (k + 1) * old]
+        _raw(log)[self._base : self._base + self.archived] = _raw(self.log)[
+            base : base + self.archived
+        ]
+        self.log = log
+        if old > 0:
+            _moved(refs, start, count, old, width, base, self._base)
 
     def forget(self, rid: int) -> None:
         self._senders = [np.where(s == rid, -1, s) for s in self._senders]
+
+
+@njit(cache=True)
+def _archive(refs, start, count, log, lo: int, hi: int, base: int, used: int) -> int:
+    """Messages in rows ``lo:hi`` that live references name, copied once each to the end
+    of the archive (``log[base:base + used]``); the references follow. Returns ``used``."""
+    to = np.full(hi - lo, -1, np.int64)
+    for k in range(len(start)):
+        for e in range(start[k], start[k] + count[k]):
+            a = refs[e]
+            if lo <= a < hi:
+                if to[a - lo] < 0:
+                    to[a - lo] = base + used
+                    log[base + used] = log[a]
+                    used += 1
+                refs[e] = to[a - lo]
+    return used
+
+
+@njit(cache=True)
+def _pack(refs, start, count, log, base: int, used: int) -> int:
+    """The archive's rows that no live reference names are dropped, the rest moved down
+    in order; the references follow. Returns the rows in use."""
+    live = np.zeros(used, np.bool_)
+    for k in range(len(start)):
+        for e in range(start[k], start[k] + count[k]):
+            if refs[e] >= base:
+                live[refs[e] - base] = True
+    to = np.empty(used, np.int64)
+    w = 0
+    for j in range(used):
+        if live[j]:
+            if w != j:
+                log[base + w] = log[base + j]
+            to[j] = base + w
+            w += 1
+    for k in range(len(start)):
+        for e in range(start[k], start[k] + count[k]):
+            if refs[e] >= base:
+                refs[e] = to[refs[e] - base]
+    return w
+
+
+@njit(cache=True)
+def _moved(refs, start, count, old: int, new: int, base: int, new_base: int) -> None:
+    """Live references into a log ``old`` wide, rewritten for one ``new`` wide."""
+    for k in range(len(start)):
+        for e in range(start[k], start[k] + count[k]):
+            a = refs[e]
+            refs[e] = a - base + new_base if a >= base else a // old * new + a % old

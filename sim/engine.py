@@ -18,7 +18,7 @@ from controllers.arrays import robot as kernels
 from controllers.arrays.records import HEARD, MESSAGE, SEEN, STATE, new_state, read_field
 from controllers.arrays.robot import move_blocks
 from controllers.params import RobotParams
-from sim.bus import RecordBus, RecordDelivery
+from sim.bus import RecordDelivery
 from sim.sensing import Sensed
 
 DRAWS = 64  # random draws kept ahead per robot (it takes at most one a round)
@@ -73,7 +73,6 @@ class ArrayEngine:
         self._new: list[tuple[np.ndarray, np.ndarray]] = []  # rows added since last round
         self.moves = self.packs = 0  # blocks moved to the end, and times the pool was packed
         self.wide: bool | None = None  # every core (None: where ``on_every_core``)
-        self.width = 0  # the bus log's width the pool's references are for
 
     # ---------------------------------------------------------------- rows
     def add(self, rid: int, value: float, rng: np.random.Generator) -> None:
@@ -154,9 +153,6 @@ class ArrayEngine:
             raise RuntimeError("engine rows out of step with the world's robots")
         n = len(ids)
         st = self.state
-        if delivery.width != self.width:  # the log was widened: its rows moved
-            self.heard["at"] = RecordBus.moved(self.heard["at"], self.width, delivery.width)
-            self.width = delivery.width
         wide = on_every_core() if self.wide is None else self.wide
         locate_all = kernels.locate_all_parallel if wide else kernels.locate_all
         swarm_round = kernels.swarm_round_parallel if wide else kernels.swarm_round

@@ -118,11 +118,7 @@ class Simulation:
         if arrays and engine != "objects":
             P = params_record(self.params, av.method, av.alpha, av.beta, av.fov_deg, av.margin)
             self.engine = ArrayEngine(self.params, P)
-            # a robot drops a sender it has not heard for the timeout at its next pruning,
-            # every 4 rounds (``controllers/arrays/robot.py:_hear``): until then it refers
-            # to that sender's message in the bus's log
-            keep = self.params.sorting.neighbour_timeout + 4
-            self.bus: Bus = RecordBus(s.bus.drop, s.bus.delay, bus_rng, MESSAGE, keep)
+            self.bus: Bus = RecordBus(s.bus.drop, s.bus.delay, bus_rng, MESSAGE)
         else:
             self.bus = Bus(s.bus.drop, s.bus.delay, bus_rng)
         self.robots: dict[int, Robot | RowView] = {}
@@ -412,7 +408,9 @@ class Simulation:
         t1 = time.perf_counter()
         steps, waited = self.engine.round(ids, delivery, sensed, wall_xy, wall_ptr)
         t2 = time.perf_counter()
-        self.bus.send_records(ids, self.engine.out)
+        e = self.engine
+        self.bus.keep(e.heard["at"], e.start, e.state["nheard"], len(ids))
+        self.bus.send_records(ids, e.out)
         return steps, waited, t1, t2
 
     def _sense_walls(self, pos: np.ndarray, heads: np.ndarray) -> list[list[Segment]]:

@@ -58,29 +58,42 @@ def _records(ids, stamp):
     return r
 
 
-def test_a_record_bus_delivers_rows_of_its_log_that_stay_put_while_it_widens():
-    """A delivered copy is the row of its message in the log: it reads the message sent,
-    after ``delay`` rounds, and still does ``keep`` rounds on, when more robots have made
-    the log wider (``moved``) and newer rounds have been sent."""
+def test_a_record_bus_keeps_what_robots_still_refer_to():
+    """A delivered copy is the row of its message in the log. A robot that holds on to it
+    (as a robot remembers a sender it no longer hears) still reads the message sent,
+    rounds later, after newer rounds have been sent, newcomers have made the log wider
+    and the archive has been packed; rows no robot refers to are not kept."""
     from controllers.arrays.records import MESSAGE
-    from sim.bus import RecordBus
+    from sim.bus import PACK, RecordBus
 
-    bus = RecordBus(0.0, 1, np.random.default_rng(0), MESSAGE, keep=3)
+    bus = RecordBus(0.0, 1, np.random.default_rng(0), MESSAGE)
     pairs = np.array([[0, 1], [1, 2]])
     ids = [10, 11, 12]
-    assert len(bus.deliver_records(ids, pairs).inbox) == 0
-    bus.send_records(ids, _records(ids, 1))
-    assert len(bus.deliver_records(ids, pairs).inbox) == 0  # delay 1: not on air yet
-    bus.send_records(ids, _records(ids, 2))
+    start, count = np.array([0]), np.array([0])
+    refs = np.zeros(4, np.int64)  # one robot's memory of what it heard
+
+    def round_(ids, stamp):
+        d = bus.deliver_records(ids, pairs)
+        bus.keep(refs, start, count, len(ids))
+        bus.send_records(ids, _records(ids, stamp))
+        return d
+
+    assert len(round_(ids, 1).inbox) == 0
+    assert len(round_(ids, 2).inbox) == 0  # delay 1: not on air yet
     d = bus.deliver_records(ids, pairs)
-    rows, width = d.inbox, d.width
-    assert d.log[rows]["sn"].tolist() == [11, 10, 12, 11]  # receivers 10, 11, 11, 12
-    assert d.ptr.tolist() == [0, 1, 3, 4] and set(d.log[rows]["seq"]) == {1}
+    assert d.log[d.inbox]["sn"].tolist() == [11, 10, 12, 11]  # receivers 10, 11, 11, 12
+    assert d.ptr.tolist() == [0, 1, 3, 4] and set(d.log[d.inbox]["seq"]) == {1}
+    refs[:], count[0] = d.inbox, 4
+    bus.keep(refs, start, count, len(ids))
+    bus.send_records(ids, _records(ids, 3))
     more = [*ids, 13, 14, 15, 16]  # newcomers: the log widens
-    for stamp in (3, 4, 5):
-        bus.send_records(more, _records(more, stamp))
-        d = bus.deliver_records(more, pairs)
-    assert d.width > width
-    old = d.log[RecordBus.moved(rows, width, d.width)]
-    assert old["sn"].tolist() == [11, 10, 12, 11] and set(old["seq"]) == {1}
-    assert set(d.log[d.inbox]["seq"]) == {4}
+    for stamp in range(4, 4 + 2 * PACK):
+        d = round_(more, stamp)
+    assert d.log[refs]["sn"].tolist() == [11, 10, 12, 11]
+    assert set(d.log[refs]["seq"]) == {1}
+    assert bus.archived == 3  # the three senders' messages, once each
+    count[0] = 1  # the robot forgets all but one
+    for stamp in range(4 + 2 * PACK, 4 + 3 * PACK):
+        d = round_(more, stamp)
+    assert bus.archived == 1 and d.log[refs[:1]]["sn"].tolist() == [11]
+    assert set(d.log[d.inbox]["seq"]) == {4 + 3 * PACK - 3}  # sent two rounds before
