@@ -135,6 +135,21 @@ def _fresh(fn, *args) -> dict:
         return pool.submit(fn, *args).result()
 
 
+def median_row(runs: list[dict]) -> dict:
+    """One row from repeated measurements of it: the median of each figure, the ratio to
+    bare pymunk taken run by run (a machine that slows down for one run slows both its
+    figures). ``runs`` keeps every measurement."""
+    row = dict(runs[0])
+    for key, v in runs[0].items():
+        if isinstance(v, float) and key != "ratio_to_bare":
+            row[key] = round(float(np.median([r[key] for r in runs])), 3)
+    row["ratio_to_bare"] = round(float(np.median([r["ratio_to_bare"] for r in runs])), 2)
+    if len(runs) > 1:
+        row["repeats"] = len(runs)
+        row["runs"] = runs
+    return row
+
+
 def main(
     sizes: list[int],
     rounds: int,
@@ -142,10 +157,12 @@ def main(
     json_out: str | None = None,
     physics: list[int] | None = None,
     rules: list[str] | None = None,
+    repeat: int = 1,
 ) -> int:
     avoidances = avoidances or ["none", "fgm"]
     rules = rules or ["slots", "paper"]
-    print(f"rounds per size: {rounds} (after the election, so robots move); a process per row")
+    each = f"the median of {repeat} processes per row" if repeat > 1 else "a process per row"
+    print(f"rounds per size: {rounds} (after the election, so robots move); {each}")
     print(
         f"{'n':>6} {'rule':>5} {'avoidance':>9} {'engine':>7} {'robot-rounds/s':>15} "
         f"{'us/robot-round':>15} {'vs n=' + str(sizes[0]):>8} {'physics':>8} "
@@ -157,7 +174,9 @@ def main(
         for avoidance in avoidances:
             base = None
             for n in sizes:
-                row = _fresh(measure, n, avoidance, rounds, rule)
+                row = median_row(
+                    [_fresh(measure, n, avoidance, rounds, rule) for _ in range(repeat)]
+                )
                 rows.append(row)
                 per = row["us_per_robot_round"]
                 base = base or per
@@ -171,7 +190,7 @@ def main(
                     flush=True,
                 )
     for n in physics or []:
-        row = _fresh(physics_only, n, rounds)
+        row = median_row([_fresh(physics_only, n, rounds) for _ in range(repeat)])
         rows.append(row)
         print(
             f"{n:>6} {'physics':>9} {row['robot_rounds_per_s']:>15.0f} "

@@ -53,6 +53,9 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--json", help="write the rows here as JSON")
     bench.add_argument("--rule", default="slots,paper", help="comma-separated: slots, paper")
     bench.add_argument(
+        "--repeat", type=int, default=1, help="processes per row; the medians are printed"
+    )
+    bench.add_argument(
         "--render", action="store_true", help="instead: the cost of a GIF on paper-60, 1000 rounds"
     )
     t1 = sub.add_parser("table1", help="the paper's Table 1 with our numbers beside it")
@@ -259,7 +262,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             rules = [r.strip() for r in args.rule.split(",") if r.strip()]
             if not rules or not set(rules) <= {"paper", "slots"}:
                 raise ScenarioError("bench", "a comma list of paper, slots", "--rule")
-            return bench_main(sizes, args.rounds, methods, args.json, physics, rules)
+            if args.repeat < 1:
+                raise ScenarioError("bench", "at least 1", "--repeat")
+            return bench_main(sizes, args.rounds, methods, args.json, physics, rules, args.repeat)
         if args.command == "table1":
             from sim.table1 import main as table1_main
 

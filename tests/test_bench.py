@@ -40,3 +40,19 @@ def test_bench_refuses_an_unknown_rule_with_exit_2():
 
 def test_bench_refuses_an_unknown_method_with_exit_2():
     assert main(["bench", "--sizes", "20", "--avoidance", "rvo"]) == 2
+
+
+def test_bench_repeats_a_row_and_prints_its_medians(tmp_path):
+    out = tmp_path / "b.json"
+    args = ["bench", "--sizes", "20", "--rounds", "2", "--avoidance", "none", "--rule", "paper"]
+    assert main([*args, "--repeat", "3", "--json", str(out)]) == 0
+    (row,) = json.loads(out.read_text())
+    assert row["repeats"] == 3 and len(row["runs"]) == 3
+    per = sorted(r["us_per_robot_round"] for r in row["runs"])
+    assert row["us_per_robot_round"] == round(per[1], 3)
+    ratio = sorted(r["ratio_to_bare"] for r in row["runs"])
+    assert row["ratio_to_bare"] == round(ratio[1], 2)
+
+
+def test_bench_refuses_no_repeats_with_exit_2():
+    assert main(["bench", "--sizes", "20", "--repeat", "0"]) == 2
