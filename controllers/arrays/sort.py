@@ -149,17 +149,12 @@ def in_sight(me, L, H, S, P, sn: int, tx: float, ty: float) -> bool:
 
 @njit(cache=True)
 def is_above_of(me, L, H, ht, P, who: int, x: int) -> bool:
-    """``who in self._ancestors(x)``."""
-    visited = np.empty(me.nheard + 2, np.int64)
-    nv = 0
-    while x != NONE:
-        for v in range(nv):
-            if visited[v] == x:
-                return False
-        if nv == len(visited):
+    """``who in self._ancestors(x)``. The walk stops where the controller's does, at
+    ``nheard + 2`` robots; it keeps no list of robots visited: a robot met again on a loop
+    was no answer the first time, nor is any robot after it."""
+    for _ in range(me.nheard + 2):
+        if x == NONE:
             return False
-        visited[nv] = x
-        nv += 1
         if x == who:
             return True
         if x == me.sn:
@@ -216,20 +211,14 @@ def attach(me, P, L, H, i: int) -> None:
 
 @njit(cache=True)
 def newest_seq(me, L, H, ht, P, pi: int) -> int:
+    """The newest ``seq`` up my parent's chain, as far as the controller walks it (my
+    parent and me, then ``nheard`` robots at most); a robot met again on a loop adds
+    nothing new, so no list of robots visited is kept."""
     best = L[H[pi].at].seq
-    visited = np.empty(me.nheard + 2, np.int64)
-    visited[0], visited[1] = me.sn, H[pi].sn
-    nv = 2
     x = L[H[pi].at].parent
-    while x != NONE:
-        dup = False
-        for v in range(nv):
-            if visited[v] == x:
-                dup = True
-        if dup or nv == len(visited):
+    for _ in range(me.nheard):
+        if x == NONE or x == me.sn or x == H[pi].sn:
             break
-        visited[nv] = x
-        nv += 1
         i = fresh(me, L, H, ht, P, x)
         if i < 0:
             break
