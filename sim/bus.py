@@ -203,14 +203,13 @@ class RecordBus(Bus):
         old, base = self.width, self._base
         self.width = width
         log = np.zeros(self.slots * width + max(width, self.archived), self.dtype)
-        for k in range(self.slots * (old > 0)):
-            _raw(log)[k * width : k * width + old] = _raw(self.log)[k * old : (k + 1) * old]
-        _raw(log)[self._base : self._base + self.archived] = _raw(self.log)[
-            base : base + self.archived
-        ]
-        self.log = log
-        if old > 0:
+        if old > 0:  # each slot's rows, then the archive, where they now begin
+            for k in range(self.slots):
+                _raw(log)[k * width : k * width + old] = _raw(self.log)[k * old : (k + 1) * old]
+            archive = _raw(self.log)[base : base + self.archived]
+            _raw(log)[self._base : self._base + self.archived] = archive
             _moved(refs, start, count, old, width, base, self._base)
+        self.log = log
 
     def forget(self, rid: int) -> None:
         self._senders = [np.where(s == rid, -1, s) for s in self._senders]
