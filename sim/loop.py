@@ -31,7 +31,14 @@ from sim.placement import (
 )
 from sim.result import Result, RobotState
 from sim.scenario import Scenario
-from sim.sensing import Sensed, heard_mask, neighbour_pairs, readings_of, sense_arrays
+from sim.sensing import (
+    Sensed,
+    heard_mask,
+    neighbour_pairs,
+    pair_distances,
+    readings_of,
+    sense_arrays,
+)
 from sim.world import World
 
 
@@ -144,6 +151,9 @@ class Simulation:
         self.converged = False
         self.waits = 0
         self.travel: dict[int, float] = dict.fromkeys(self.robots, 0.0)
+        # the live robots' travel by world row, added to each round without a Python loop
+        # over robots; ``travel`` is brought up to date from it when robots come or go
+        self._travel_rows = np.zeros(len(self.robots))
         self.tree_breaks = 0
         self.disconnections = 0
         self.tree_violations = 0  # rounds whose parent pointers are not one tree
@@ -219,8 +229,14 @@ class Simulation:
         return dict(zip(self.world.ids, self.world.positions(), strict=True))
 
     # ----------------------------------------------------------------- events
+    def _fold_travel(self) -> None:
+        for rid, t in zip(self.world.ids, self._travel_rows.tolist(), strict=True):
+            self.travel[rid] = t
+
     def _apply_events(self) -> None:
         changed, added = False, []
+        if self._events and self._events[0].round <= self.round:
+            self._fold_travel()
         while self._events and self._events[0].round <= self.round:
             ev = self._events.pop(0)
             pos = self.positions_by_id()
@@ -265,6 +281,7 @@ class Simulation:
                 added.append(spec.id)
                 self.travel.setdefault(spec.id, 0.0)
         if changed:
+            self._travel_rows = np.array([self.travel[rid] for rid in self.world.ids], float)
             self._check_fit()
         if added:
             self._warn_if_split(f"adding {added}")
@@ -327,12 +344,11 @@ class Simulation:
         self._apply_events()
         w, p = self.world, self.params
         ids = list(w.ids)
-        pos = w.positions()
-        heads = w.headings()
+        pos, heads = w.pose()
         reach = max(p.hardware.comm_range, p.hardware.sense_range)
         pairs = neighbour_pairs(pos, reach)
         if len(pairs):
-            d = np.hypot(*(pos[pairs[:, 0]] - pos[pairs[:, 1]]).T)
+            d = pair_distances(pos, pairs)
             self._dist = d
             comm = np.flatnonzero(d <= p.hardware.comm_range)
             comm_pairs = pairs[comm]
@@ -369,13 +385,11 @@ class Simulation:
         world_steps = np.column_stack(
             [c * steps[:, 0] - s * steps[:, 1], s * steps[:, 0] + c * steps[:, 1]]
         )
-        w.step_round(world_steps / self.scenario.physics.round_dt, close)
+        new = w.step_round(world_steps / self.scenario.physics.round_dt, close)
         t4 = clock()
 
-        new = w.positions()
         moved = np.hypot(*(new - pos).T) if len(ids) else np.zeros(0)
-        for rid, m in zip(ids, moved.tolist(), strict=True):
-            self.travel[rid] += m
+        self._travel_rows += moved
         info = self._measure(ids, new, moved)
         tm = self.timing
         tm["sensing"] += t1 - t0
@@ -553,6 +567,7 @@ class Simulation:
             )
             for rid in sorted(self.robots)
         ] + [self.removed[rid] for rid in sorted(self.removed)]
+        self._fold_travel()
         travel = list(self.travel.values())
         errs = self._goal_errors(pos)
         clearance = self.world.min_clearance

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 from sim.scenario import Scenario
 
@@ -43,12 +44,25 @@ def segments(s: Scenario) -> np.ndarray:
 
 def distance_to_segments(points: np.ndarray, segs: np.ndarray) -> np.ndarray:
     """(n, m) distances from each point to each segment."""
-    a = segs[None, :, 0:2]
-    ab = segs[None, :, 2:4] - a
-    ap = points[:, None, :] - a
-    t = np.clip(np.sum(ap * ab, axis=2) / np.maximum(np.sum(ab * ab, axis=2), 1e-12), 0, 1)
-    closest = a + t[..., None] * ab
-    return np.hypot(*(points[:, None, :] - closest).transpose(2, 0, 1))
+    points = np.ascontiguousarray(points, dtype=float).reshape(-1, 2)
+    segs = np.ascontiguousarray(segs, dtype=float).reshape(-1, 4)
+    return _distance_to_segments(points, segs)
+
+
+@njit(cache=True)
+def _distance_to_segments(points: np.ndarray, segs: np.ndarray) -> np.ndarray:
+    """One pass over points and segments: a big swarm senses walls every round, and the
+    numpy form built five (n, m, 2) temporaries for it."""
+    out = np.empty((len(points), len(segs)))
+    for j in range(len(segs)):
+        ax, ay = segs[j, 0], segs[j, 1]
+        bx, by = segs[j, 2] - ax, segs[j, 3] - ay
+        bb = max(bx * bx + by * by, 1e-12)
+        for i in range(len(points)):
+            px, py = points[i, 0] - ax, points[i, 1] - ay
+            t = min(max((px * bx + py * by) / bb, 0.0), 1.0)
+            out[i, j] = math.hypot(points[i, 0] - (ax + t * bx), points[i, 1] - (ay + t * by))
+    return out
 
 
 def inside_any(points: np.ndarray, s: Scenario) -> np.ndarray:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,6 +17,17 @@ def neighbour_pairs(positions: np.ndarray, reach: float) -> np.ndarray:
     if len(positions) < 2:
         return np.empty((0, 2), dtype=int)
     return cKDTree(positions).query_pairs(reach, output_type="ndarray")
+
+
+@njit(cache=True)
+def pair_distances(positions: np.ndarray, pairs: np.ndarray) -> np.ndarray:
+    """The distance of each index pair: what ``np.hypot`` of the differences gives, without
+    gathering two arrays of coordinates first."""
+    d = np.empty(len(pairs))
+    for k in range(len(pairs)):
+        i, j = pairs[k, 0], pairs[k, 1]
+        d[k] = math.hypot(positions[i, 0] - positions[j, 0], positions[i, 1] - positions[j, 1])
+    return d
 
 
 @njit(cache=True)

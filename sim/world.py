@@ -170,6 +170,13 @@ class World:
             return np.empty(0)
         return self._read()[self._rows, _ANGLE].copy()
 
+    def pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """``positions()`` and ``headings()`` from one read of the space."""
+        if not self.bodies:
+            return np.empty((0, 2)), np.empty(0)
+        rows = self._read()[self._rows]
+        return rows[:, _POS : _POS + 2].copy(), rows[:, _ANGLE].copy()
+
     def _set_velocities(self, bodies: np.ndarray, controls: np.ndarray) -> None:
         """Velocities of every robot body and its control body, in one call."""
         v = np.zeros((len(self._space_ids), 2))
@@ -210,8 +217,9 @@ class World:
             if rid is not None:
                 self.in_contact.add(rid)
 
-    def step_round(self, velocities: np.ndarray, close: np.ndarray | None = None) -> None:
-        """Hold each robot's commanded world-frame velocity for one round.
+    def step_round(self, velocities: np.ndarray, close: np.ndarray | None = None) -> np.ndarray:
+        """Hold each robot's commanded world-frame velocity for one round; the positions
+        it ends at.
 
         ``close``: index pairs that can come into contact this round (None: find them here);
         clearance is tracked on those pairs at every physics step.
@@ -221,7 +229,8 @@ class World:
             reach = 2 * self.radius + 4 * self.max_step
             close = cKDTree(self.positions()).query_pairs(reach, output_type="ndarray")
         velocities = np.asarray(velocities, dtype=float).reshape(-1, 2)
-        self._read()  # the rows of this round's bodies
+        if not len(self._space_ids):
+            self._read()  # robots came or went since the last read: find their rows again
         # pymunk moves bodies before it solves constraints, so a disc at rest would lose
         # the first substep and cover only (substeps - 1) / substeps of its step; a free
         # disc starts the round at the commanded velocity, and the joint holds it there.
@@ -231,12 +240,14 @@ class World:
         free = ~self._touching()
         self._set_velocities(np.where(free[:, None], velocities, 0.0), velocities)
         dt = self.round_dt / self.substeps
+        pos = np.empty((0, 2))  # substeps >= 1 (the scenario's schema)
         for _ in range(self.substeps):
             self.space.step(dt)
             pos = self.positions()
             self._track_clearance(pos, close)
             self._track_obstacles(pos)
         self._set_velocities(np.zeros_like(velocities), velocities)  # nothing coasts on
+        return pos
 
     def _track_clearance(self, pos: np.ndarray, close: np.ndarray) -> None:
         if len(close) == 0:

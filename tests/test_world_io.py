@@ -31,6 +31,8 @@ def test_reads_follow_robots_that_come_and_go():
     assert w.ids == [1, 3, 4, 5, 9]
     assert np.array_equal(w.positions(), pos) and np.array_equal(w.headings(), heads)
     assert np.allclose(w.positions()[-1], (20.0, 30.0)) and w.headings()[-1] == -1.0
+    both = w.pose()
+    assert np.array_equal(both[0], pos) and np.array_equal(both[1], heads)
 
 
 def test_each_robot_gets_its_own_velocity_and_none_coasts_on():
@@ -40,7 +42,8 @@ def test_each_robot_gets_its_own_velocity_and_none_coasts_on():
     w.remove_robot(1)
     v = np.array([[1.0, 0.0], [0.0, -1.0], [-0.5, 0.5]])  # units per second
     before = w.positions()
-    w.step_round(v)
+    ended = w.step_round(v)
+    assert np.array_equal(ended, _one_by_one(w)[0])
     moved = w.positions() - before
     # a free disc covers its whole step: velocity x round_dt
     assert np.allclose(moved, v * 0.1, atol=1e-9)

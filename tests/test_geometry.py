@@ -1,0 +1,42 @@
+"""Distances the simulator measures the truth with: point to segment, and between pairs."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sim.obstacles import distance_to_segments
+from sim.sensing import neighbour_pairs, pair_distances
+
+
+def test_point_to_segment_distances_by_hand():
+    segs = np.array([[0.0, 0.0, 10.0, 0.0], [5.0, 5.0, 5.0, 5.0]])  # a wall, a point
+    pts = np.array([[3.0, 4.0], [-3.0, 4.0], [13.0, -4.0], [5.0, 0.0]])
+    d = distance_to_segments(pts, segs)
+    assert d.shape == (4, 2)
+    # above the wall, beyond its start, beyond its end, on it
+    assert np.allclose(d[:, 0], [4.0, 5.0, 5.0, 0.0])
+    # a segment of zero length is its point
+    assert np.allclose(d[:, 1], np.hypot(pts[:, 0] - 5.0, pts[:, 1] - 5.0))
+
+
+def test_point_to_segment_distance_is_the_nearest_sample_along_it():
+    rng = np.random.default_rng(3)
+    pts = rng.uniform(-20, 120, (200, 2))
+    segs = rng.uniform(0, 100, (7, 4))
+    t = np.linspace(0.0, 1.0, 20001)
+    d = distance_to_segments(pts, segs)
+    for j, (x1, y1, x2, y2) in enumerate(segs):
+        line = np.column_stack([x1 + t * (x2 - x1), y1 + t * (y2 - y1)])
+        nearest = np.hypot(*(pts[:, None, :] - line[None]).transpose(2, 0, 1)).min(axis=1)
+        assert np.all(d[:, j] <= nearest + 1e-12)
+        assert np.all(nearest - d[:, j] < 0.02)  # samples 0.007 apart at most
+
+
+def test_pair_distances_are_the_distances_of_the_pairs():
+    rng = np.random.default_rng(4)
+    pos = rng.uniform(0, 50, (300, 2))
+    pairs = neighbour_pairs(pos, 6.0)
+    d = pair_distances(pos, pairs)
+    assert len(pairs) > 100
+    assert np.array_equal(d, np.hypot(*(pos[pairs[:, 0]] - pos[pairs[:, 1]]).T))
+    assert d.max() <= 6.0
