@@ -10,6 +10,7 @@ import gc
 import math
 import time
 
+import numba
 import numpy as np
 
 from sim import scenario as sc
@@ -64,8 +65,16 @@ def peak_rss_mb() -> float:
 
 
 def measure(n: int, avoidance: str, rounds: int, rule: str | None = None) -> dict:
-    """One row: ``rounds`` rounds after the election, and bare pymunk on the same discs."""
+    """One row: ``rounds`` rounds after the election, and bare pymunk on the same discs.
+
+    A row has its process to itself (``_fresh``), so the array engine takes every core, as
+    in ``swarmorder run``; a pool's process would run it on one (``on_every_core``).
+    """
     sim = Simulation(bench_scenario(n, avoidance=avoidance, rule=rule))
+    threads = 1
+    if sim.engine is not None:
+        threads = numba.get_num_threads()
+        sim.engine.wide = threads > 1
     with collector_paused():  # as in ``Simulation.run``
         while sim.election_round is None and sim.round < 2000:
             sim.step()
@@ -85,6 +94,7 @@ def measure(n: int, avoidance: str, rounds: int, rule: str | None = None) -> dic
         "avoidance": avoidance,
         "rule": sim.scenario.sorting.rule,
         "engine": "arrays" if sim.engine is not None else "objects",
+        "threads": threads,
         "rounds": rounds,
         "robot_rounds_per_s": round(rr / wall, 1),
         "us_per_robot_round": round(per, 3),
@@ -164,10 +174,10 @@ def main(
     each = f"the median of {repeat} processes per row" if repeat > 1 else "a process per row"
     print(f"rounds per size: {rounds} (after the election, so robots move); {each}")
     print(
-        f"{'n':>6} {'rule':>5} {'avoidance':>9} {'engine':>7} {'robot-rounds/s':>15} "
-        f"{'us/robot-round':>15} {'vs n=' + str(sizes[0]):>8} {'physics':>8} "
-        f"{'controllers':>12} {'bare pymunk us/rr':>18} {'ratio':>6} {'neighbours':>10} "
-        f"{'peak MB':>8}"
+        f"{'n':>6} {'rule':>5} {'avoidance':>9} {'engine':>7} {'threads':>7} "
+        f"{'robot-rounds/s':>15} {'us/robot-round':>15} {'vs n=' + str(sizes[0]):>8} "
+        f"{'physics':>8} {'controllers':>12} {'bare pymunk us/rr':>18} {'ratio':>6} "
+        f"{'neighbours':>10} {'peak MB':>8}"
     )
     rows = []
     for rule in rules:
@@ -181,7 +191,7 @@ def main(
                 per = row["us_per_robot_round"]
                 base = base or per
                 print(
-                    f"{n:>6} {rule:>5} {avoidance:>9} {row['engine']:>7} "
+                    f"{n:>6} {rule:>5} {avoidance:>9} {row['engine']:>7} {row['threads']:>7} "
                     f"{row['robot_rounds_per_s']:>15.0f} {per:>15.1f} {per / base:>8.2f} "
                     f"{row['physics_share']:>8.0%} {row['controllers_share']:>12.0%} "
                     f"{row['bare_pymunk_us_per_robot_round']:>18.2f} "

@@ -3,6 +3,8 @@ timings, which a shared machine cannot promise)."""
 
 import json
 
+import numba
+
 from sim.cli import main
 
 FIELDS = {
@@ -22,6 +24,8 @@ def test_bench_rows_have_the_spec_fields(tmp_path):
         (50, "physics-only"),
     ]
     assert [r["engine"] for r in rows[:2]] == ["arrays", "objects"]  # ORCA runs on objects
+    # a row has its process to itself: the arrays take every core, as a run does
+    assert [r["threads"] for r in rows[:2]] == [numba.get_num_threads(), 1]
     for r in rows:
         assert set(r) >= FIELDS and r["rounds"] == 2 and r["us_per_robot_round"] > 0
 
