@@ -8,6 +8,7 @@ import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 
@@ -38,6 +39,7 @@ from sim.sensing import (
     pair_distances,
     readings_of,
     sense_arrays,
+    walls_in_view,
 )
 from sim.world import World
 
@@ -101,7 +103,7 @@ class Simulation:
             s.physics.round_dt,
             s.physics.substeps,
             r.speed,
-            obstacle_clearance=lambda pts: obstacles.obstacle_clearance(pts, s),
+            obstacle_clearance=partial(obstacles.clearance, g=obstacles.surfaces(s)),
         )
         for ob in s.obstacles:
             if ob.circle is not None:
@@ -412,13 +414,7 @@ class Simulation:
         assert self.engine is not None and isinstance(self.bus, RecordBus)
         delivery = self.bus.deliver_records(ids, pairs[comm])
         sensed = self._sense(ids, pos, heads, pairs, heard_mask(pairs, comm, delivery.edges))
-        walls = self._walls_near(pos, heads)
-        counts = np.zeros(len(ids), np.intp)
-        for i, segs in walls.items():
-            counts[i] = len(segs)
-        wall_ptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.intp)
-        flat = [(*g.a, *g.b) for i in sorted(walls) for g in walls[i]]
-        wall_xy = np.array(flat, dtype=float).reshape(-1, 4)
+        wall_ptr, wall_xy = self._walls_in_view(pos, heads)
         t1 = time.perf_counter()
         steps, waited = self.engine.round(ids, delivery, sensed, wall_xy, wall_ptr)
         t2 = time.perf_counter()
@@ -429,29 +425,17 @@ class Simulation:
 
     def _sense_walls(self, pos: np.ndarray, heads: np.ndarray) -> list[list[Segment]]:
         """Boundary and obstacle edges within sense range, in each robot's own frame."""
-        near = self._walls_near(pos, heads)
-        return [near.get(i, []) for i in range(len(pos))]
+        ptr, xy = self._walls_in_view(pos, heads)
+        rows = xy.tolist()
+        return [
+            [Segment((x1, y1), (x2, y2)) for x1, y1, x2, y2 in rows[ptr[i] : ptr[i + 1]]]
+            for i in range(len(pos))
+        ]
 
-    def _walls_near(self, pos: np.ndarray, heads: np.ndarray) -> dict[int, list[Segment]]:
-        """``_sense_walls`` for the robots that sense any, by row: in a big swarm most
-        robots are far from every wall."""
-        segs = self._segments
+    def _walls_in_view(self, pos: np.ndarray, heads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``sensing.walls_in_view`` of this world's walls and obstacles."""
         reach = self.params.hardware.sense_range
-        near = obstacles.distance_to_segments(pos, segs) <= reach
-        out: dict[int, list[Segment]] = {}
-        for i in np.flatnonzero(near.any(axis=1)).tolist():
-            out[i] = []
-            c, s = math.cos(-heads[i]), math.sin(-heads[i])
-            for x1, y1, x2, y2 in obstacles.clip_to_disc(pos[i], segs[near[i]], reach).tolist():
-                a = (x1 - pos[i, 0], y1 - pos[i, 1])
-                b = (x2 - pos[i, 0], y2 - pos[i, 1])
-                out[i].append(
-                    Segment(
-                        (c * a[0] - s * a[1], s * a[0] + c * a[1]),
-                        (c * b[0] - s * b[1], s * b[0] + c * b[1]),
-                    )
-                )
-        return out
+        return walls_in_view(pos, heads, self._segments, reach)
 
     def _key_order(self, ids: list[int]) -> np.ndarray:
         """Rows of ``ids`` by key, smallest first; kept until robots come or go."""

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
@@ -50,18 +51,23 @@ def distance_to_segments(points: np.ndarray, segs: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
+def point_segment_distance(px, py, ax, ay, x2, y2) -> float:
+    """From (px, py) to the segment (ax, ay)-(x2, y2); a segment of no length is a point."""
+    bx, by = x2 - ax, y2 - ay
+    bb = max(bx * bx + by * by, 1e-12)
+    t = min(max(((px - ax) * bx + (py - ay) * by) / bb, 0.0), 1.0)
+    return math.hypot(px - (ax + t * bx), py - (ay + t * by))
+
+
+@njit(cache=True)
 def _distance_to_segments(points: np.ndarray, segs: np.ndarray) -> np.ndarray:
     """One pass over points and segments: a big swarm senses walls every round, and the
     numpy form built five (n, m, 2) temporaries for it."""
     out = np.empty((len(points), len(segs)))
-    for j in range(len(segs)):
-        ax, ay = segs[j, 0], segs[j, 1]
-        bx, by = segs[j, 2] - ax, segs[j, 3] - ay
-        bb = max(bx * bx + by * by, 1e-12)
-        for i in range(len(points)):
-            px, py = points[i, 0] - ax, points[i, 1] - ay
-            t = min(max((px * bx + py * by) / bb, 0.0), 1.0)
-            out[i, j] = math.hypot(points[i, 0] - (ax + t * bx), points[i, 1] - (ay + t * by))
+    for i in range(len(points)):
+        for j in range(len(segs)):
+            g = segs[j]
+            out[i, j] = point_segment_distance(points[i, 0], points[i, 1], g[0], g[1], g[2], g[3])
     return out
 
 
@@ -87,49 +93,85 @@ def clearance_ok(points: np.ndarray, s: Scenario, gap: float) -> np.ndarray:
     return near & ~inside_any(points, s)
 
 
-def clip_to_disc(centre: np.ndarray, segs: np.ndarray, reach: float) -> np.ndarray:
-    """The parts of ``segs`` (m, 4) that lie within ``reach`` of ``centre``, as (k, 4).
+@njit(cache=True)
+def clip_to_disc(cx: float, cy: float, g: np.ndarray, reach: float, out: np.ndarray) -> bool:
+    """The part of segment ``g`` (x1, y1, x2, y2) within ``reach`` of (cx, cy), into
+    ``out``; False if none of it is.
 
     A sensor sees the boundary only as far as it reaches: a whole wall edge would hand a
     robot two world corners, which amount to a global position.
     """
-    a = segs[:, 0:2] - centre
-    d = segs[:, 2:4] - segs[:, 0:2]
-    dd = np.einsum("ij,ij->i", d, d)
-    ad = np.einsum("ij,ij->i", a, d)
-    aa = np.einsum("ij,ij->i", a, a)
+    ax, ay = g[0] - cx, g[1] - cy
+    dx, dy = g[2] - g[0], g[3] - g[1]
+    dd = dx * dx + dy * dy
+    ad = ax * dx + ay * dy
+    aa = ax * ax + ay * ay
     disc = ad * ad - dd * (aa - reach * reach)
-    ok = (disc >= 0) & (dd > 0)
-    root = np.sqrt(np.where(ok, disc, 0.0))
-    safe = np.where(dd > 0, dd, 1.0)
-    t0 = np.clip((-ad - root) / safe, 0.0, 1.0)
-    t1 = np.clip((-ad + root) / safe, 0.0, 1.0)
-    ok &= t1 > t0
-    p0 = segs[:, 0:2] + t0[:, None] * d
-    p1 = segs[:, 0:2] + t1[:, None] * d
-    return np.hstack([p0, p1])[ok]
+    if not (disc >= 0 and dd > 0):
+        return False
+    root = math.sqrt(disc)
+    t0 = min(max((-ad - root) / dd, 0.0), 1.0)
+    t1 = min(max((-ad + root) / dd, 0.0), 1.0)
+    if not t1 > t0:
+        return False
+    out[0], out[1] = g[0] + t0 * dx, g[1] + t0 * dy
+    out[2], out[3] = g[0] + t1 * dx, g[1] + t1 * dy
+    return True
+
+
+@dataclass(frozen=True)
+class Surfaces:
+    """The world's walls and obstacles as arrays: the truth measures every disc's clearance
+    from them at every physics step."""
+
+    size: tuple[float, float]
+    circles: np.ndarray  # (k, 3): centre x, y, radius
+    corners: np.ndarray  # (v, 2): each polygon's corners, one polygon after another
+    ptr: np.ndarray  # polygon q's corners are corners[ptr[q] : ptr[q + 1]]
+
+
+def surfaces(s: Scenario) -> Surfaces:
+    circles = [(*ob.circle.center, ob.circle.radius) for ob in s.obstacles if ob.circle]
+    polys = [ob.polygon for ob in s.obstacles if ob.circle is None]
+    sizes = [len(p) for p in polys]
+    return Surfaces(
+        (float(s.world.size[0]), float(s.world.size[1])),
+        np.array(circles, dtype=float).reshape(-1, 3),
+        np.array([tuple(q) for p in polys for q in p], dtype=float).reshape(-1, 2),
+        np.concatenate([[0], np.cumsum(sizes)]).astype(np.intp),
+    )
+
+
+def clearance(points: np.ndarray, g: Surfaces) -> np.ndarray:
+    """Signed distance from each point to the nearest wall or obstacle surface, exact for
+    circles (negative: inside)."""
+    points = np.ascontiguousarray(points, dtype=float).reshape(-1, 2)
+    return _clearance(points, g.size[0], g.size[1], g.circles, g.corners, g.ptr)
 
 
 def obstacle_clearance(points: np.ndarray, s: Scenario) -> np.ndarray:
-    """Signed distance from each point to the nearest wall or obstacle surface, exact for
-    circles (negative: inside)."""
-    w, h = s.world.size
-    x, y = points[:, 0], points[:, 1]
-    best = np.minimum(np.minimum(x, w - x), np.minimum(y, h - y))
-    polys = []
-    for ob in s.obstacles:
-        if ob.circle is not None:
-            c = np.asarray(ob.circle.center)
-            best = np.minimum(best, np.hypot(x - c[0], y - c[1]) - ob.circle.radius)
-        else:
-            polys.append([tuple(p) for p in ob.polygon])
-    for poly in polys:
-        p = np.array(poly, dtype=float)
-        segs = np.hstack([p, np.roll(p, -1, axis=0)])
-        dist = distance_to_segments(points, segs).min(axis=1)
-        edge = np.roll(p, -1, axis=0) - p
-        rel = points[:, None, :] - p[None, :, :]
-        cross = edge[None, :, 0] * rel[..., 1] - edge[None, :, 1] * rel[..., 0]
-        inside = np.all(cross >= 0, axis=1) | np.all(cross <= 0, axis=1)
-        best = np.minimum(best, np.where(inside, -dist, dist))
-    return best
+    """``clearance`` from the scenario's walls and obstacles."""
+    return clearance(points, surfaces(s))
+
+
+@njit(cache=True)
+def _clearance(points, w, h, circles, corners, ptr) -> np.ndarray:
+    out = np.empty(len(points))
+    for i in range(len(points)):
+        x, y = points[i, 0], points[i, 1]
+        best = min(min(x, w - x), min(y, h - y))
+        for c in range(len(circles)):
+            best = min(best, math.hypot(x - circles[c, 0], y - circles[c, 1]) - circles[c, 2])
+        for q in range(len(ptr) - 1):
+            a, b = ptr[q], ptr[q + 1]
+            dist, left, right = math.inf, True, True
+            for e in range(a, b):
+                f = e + 1 if e + 1 < b else a
+                px, py, qx, qy = corners[e, 0], corners[e, 1], corners[f, 0], corners[f, 1]
+                dist = min(dist, point_segment_distance(x, y, px, py, qx, qy))
+                cross = (qx - px) * (y - py) - (qy - py) * (x - px)
+                left = left and cross >= 0
+                right = right and cross <= 0
+            best = min(best, -dist if (left or right) else dist)
+        out[i] = best
+    return out

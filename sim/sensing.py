@@ -10,6 +10,7 @@ from numba import njit
 from scipy.spatial import cKDTree
 
 from controllers.readings import Readings, Segment
+from sim.obstacles import clip_to_disc, point_segment_distance
 
 
 def neighbour_pairs(positions: np.ndarray, reach: float) -> np.ndarray:
@@ -28,6 +29,43 @@ def pair_distances(positions: np.ndarray, pairs: np.ndarray) -> np.ndarray:
         i, j = pairs[k, 0], pairs[k, 1]
         d[k] = math.hypot(positions[i, 0] - positions[j, 0], positions[i, 1] - positions[j, 1])
     return d
+
+
+@njit(cache=True)
+def walls_in_view(
+    positions: np.ndarray, headings: np.ndarray, segs: np.ndarray, reach: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """The boundary and obstacle edges each robot senses, clipped to its range and in its
+    own frame: robot ``i``'s are rows ``ptr[i]:ptr[i + 1]`` of ``xy`` (x1, y1, x2, y2)."""
+    n, m = len(positions), len(segs)
+    ptr = np.zeros(n + 1, np.intp)
+    seen = np.zeros((n, m), np.bool_)
+    part = np.empty(4)
+    for i in range(n):
+        px, py = positions[i, 0], positions[i, 1]
+        for j in range(m):
+            g = segs[j]
+            near = point_segment_distance(px, py, g[0], g[1], g[2], g[3]) <= reach
+            if near and clip_to_disc(px, py, g, reach, part):
+                seen[i, j] = True
+                ptr[i + 1] += 1
+    for i in range(n):
+        ptr[i + 1] += ptr[i]
+    xy = np.empty((ptr[n], 4))
+    k = 0
+    for i in range(n):
+        px, py = positions[i, 0], positions[i, 1]
+        c, s = math.cos(-headings[i]), math.sin(-headings[i])
+        for j in range(m):
+            if not seen[i, j]:
+                continue
+            clip_to_disc(px, py, segs[j], reach, part)
+            ax, ay = part[0] - px, part[1] - py
+            bx, by = part[2] - px, part[3] - py
+            xy[k, 0], xy[k, 1] = c * ax - s * ay, s * ax + c * ay
+            xy[k, 2], xy[k, 3] = c * bx - s * by, s * bx + c * by
+            k += 1
+    return ptr, xy
 
 
 @njit(cache=True)

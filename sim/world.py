@@ -8,6 +8,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 import pymunk
 import pymunk.batch as pb
+from numba import njit
 from scipy.spatial import cKDTree
 
 ROBOT, OBSTACLE = 1, 2
@@ -20,6 +21,20 @@ _VEL = pb.BodyFields.VELOCITY
 _TOUCH = pb.ArbiterFields.BODY_A_ID | pb.ArbiterFields.BODY_B_ID
 # shape-filter categories: robot discs, the solid body of a point robot, static obstacles
 CAT_DISC, CAT_BODY, CAT_STATIC = 0b001, 0b010, 0b100
+
+
+@njit(cache=True)
+def _surface_gaps(pos: np.ndarray, pairs: np.ndarray, diameter: float) -> tuple[int, float]:
+    """How many of the disc pairs overlap, and the smallest gap between their surfaces
+    (a physics step's clearance check, in one pass instead of five numpy temporaries)."""
+    overlaps, least = 0, math.inf
+    for k in range(len(pairs)):
+        i, j = pairs[k, 0], pairs[k, 1]
+        dx, dy = pos[i, 0] - pos[j, 0], pos[i, 1] - pos[j, 1]
+        gap = math.sqrt(dx * dx + dy * dy) - diameter
+        overlaps += gap < 0
+        least = min(least, gap)
+    return overlaps, least
 
 
 class World:
@@ -252,10 +267,8 @@ class World:
     def _track_clearance(self, pos: np.ndarray, close: np.ndarray) -> None:
         if len(close) == 0:
             return
-        delta = pos[close[:, 0]] - pos[close[:, 1]]
-        gaps = np.sqrt(np.einsum("ij,ij->i", delta, delta)) - 2 * self.radius
-        self.robot_robot_steps += int(np.count_nonzero(gaps < 0))
-        gap = float(gaps.min())
+        overlaps, gap = _surface_gaps(pos, close, 2 * self.radius)
+        self.robot_robot_steps += overlaps
         if gap < self.min_clearance:
             self.min_clearance = gap
 

@@ -40,3 +40,23 @@ def test_pair_distances_are_the_distances_of_the_pairs():
     assert len(pairs) > 100
     assert np.array_equal(d, np.hypot(*(pos[pairs[:, 0]] - pos[pairs[:, 1]]).T))
     assert d.max() <= 6.0
+
+
+def test_clearance_from_walls_circles_and_polygons_by_hand():
+    from sim import scenario as sc
+    from sim.obstacles import obstacle_clearance
+
+    s = sc.from_dict(
+        {
+            "world": {"size": [100, 50]},
+            "robots": {"count": 4},
+            "obstacles": [
+                {"circle": {"center": [20, 25], "radius": 5}},
+                {"polygon": [[60, 20], [70, 20], [70, 30], [60, 30]]},
+            ],
+        }
+    )
+    pts = np.array([[2.0, 25.0], [20.0, 25.0], [28.0, 25.0], [65.0, 25.0], [65.0, 34.0]])
+    # near the left wall; at the circle's centre; 3 off the circle; in the square's middle
+    # (negative: inside); 4 above the square
+    assert np.allclose(obstacle_clearance(pts, s), [2.0, -5.0, 3.0, -5.0, 4.0])
