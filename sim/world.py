@@ -37,6 +37,18 @@ def _surface_gaps(pos: np.ndarray, pairs: np.ndarray, diameter: float) -> tuple[
     return overlaps, least
 
 
+@njit(cache=True)
+def _below(clearance: np.ndarray, radius: float) -> tuple[int, float]:
+    """How many discs of ``radius`` reach past a surface, and the smallest surface gap,
+    from their centres' ``clearance``."""
+    inside, least = 0, math.inf
+    for c in clearance:
+        gap = c - radius
+        inside += gap < 0
+        least = min(least, gap)
+    return inside, least
+
+
 class World:
     """Owns the physical truth. Robots are keyed by id; ``ids`` keeps their order."""
 
@@ -70,6 +82,7 @@ class World:
         self._shapes: list[list[pymunk.Circle]] = []
         self._joints: list[pymunk.Constraint] = []
         self._buf = pb.Buffer()
+        self._pos_buf = pb.Buffer()
         # rows of the robot bodies and their control bodies in pymunk's body order, found
         # again when bodies come or go or the order read differs from the one they came from
         self._rows = self._control_rows = np.empty(0, dtype=np.intp)
@@ -180,6 +193,14 @@ class World:
             return np.empty((0, 2))
         return self._read()[self._rows, _POS : _POS + 2].copy()
 
+    def _positions_now(self) -> np.ndarray:
+        """``positions()`` between the physics steps of a round: bodies neither come nor go
+        there, so the rows found at its start hold, and only positions are read."""
+        buf = self._pos_buf
+        buf.clear()
+        pb.get_space_bodies(self.space, pb.BodyFields.POSITION, buf)
+        return np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 2)[self._rows]
+
     def headings(self) -> np.ndarray:
         if not self.bodies:
             return np.empty(0)
@@ -258,7 +279,7 @@ class World:
         pos = np.empty((0, 2))  # substeps >= 1 (the scenario's schema)
         for _ in range(self.substeps):
             self.space.step(dt)
-            pos = self.positions()
+            pos = self._positions_now()
             self._track_clearance(pos, close)
             self._track_obstacles(pos)
         self._set_velocities(np.zeros_like(velocities), velocities)  # nothing coasts on
@@ -275,8 +296,7 @@ class World:
     def _track_obstacles(self, pos: np.ndarray) -> None:
         if self._obstacle_clearance is None or len(pos) == 0:
             return
-        gaps = self._obstacle_clearance(pos) - self.radius
-        self.robot_obstacle_steps += int(np.count_nonzero(gaps < 0))
-        gap = float(gaps.min())
+        inside, gap = _below(self._obstacle_clearance(pos), self.radius)
+        self.robot_obstacle_steps += inside
         if gap < self.min_clearance_obstacle:
             self.min_clearance_obstacle = gap
