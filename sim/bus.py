@@ -156,11 +156,14 @@ class RecordBus(Bus):
                 none.astype(np.int64), np.zeros(n + 1, np.intp), none, none, none, self.log
             )
         id_arr = np.asarray(ids, dtype=np.int64)
-        order = np.argsort(senders, kind="stable")
-        at = np.searchsorted(senders[order], id_arr)
-        at = np.minimum(at, len(senders) - 1)
-        has = senders[order][at] == id_arr
-        row = np.where(has, order[at], -1)
+        if np.array_equal(senders, id_arr):  # the robots that sent are the robots here
+            has, row = np.ones(n, dtype=bool), np.arange(n)
+        else:
+            order = np.argsort(senders, kind="stable")
+            at = np.searchsorted(senders[order], id_arr)
+            at = np.minimum(at, len(senders) - 1)
+            has = senders[order][at] == id_arr
+            row = np.where(has, order[at], -1)
         src, dst, edges = self._on_air(has, pairs)
         by, ptr = grouped(dst, n)
         inbox = slot * self.width + row[src[by]].astype(np.int64)

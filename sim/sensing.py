@@ -98,17 +98,19 @@ class Sensed:
     discs: np.ndarray
 
 
+@njit(cache=True)
 def heard_mask(pairs: np.ndarray, comm: np.ndarray, edges: np.ndarray) -> np.ndarray:
     """Which robot heard which this round, over ``pairs`` both ways (``i`` senses ``j`` at
     ``k``, ``j`` senses ``i`` at ``len(pairs) + k``): ``comm`` are the indices of the comm
     pairs among ``pairs``, ``edges`` the bus's delivered edges along them
     (``sim.bus.Delivery.edges``: sender first)."""
     p, c = len(pairs), len(comm)
-    mask = np.zeros(2 * p, dtype=bool)
-    e = edges[edges < c]  # pairs[k, 0] sent to pairs[k, 1]: the second robot heard
-    mask[p + comm[e]] = True
-    e = edges[edges >= c] - c  # the first robot heard
-    mask[comm[e]] = True
+    mask = np.zeros(2 * p, dtype=np.bool_)
+    for e in edges:
+        if e < c:  # pairs[k, 0] sent to pairs[k, 1]: the second robot heard
+            mask[p + comm[e]] = True
+        else:  # the first robot heard
+            mask[comm[e - c]] = True
     return mask
 
 
