@@ -166,7 +166,8 @@ class Simulation:
         self._path: list[int] = []
         self._order_for: list[int] | None = None  # the ids that ``_order`` sorts
         self._order = np.zeros(0, np.int64)
-        self.line: dict[str, float | int | bool | None] = {}
+        self._line: dict[str, float | int | bool | None] | None = {}
+        self._line_at = np.zeros((0, 2))  # the positions ``line`` is measured from, by key
         self.line_round: int | None = None
         self.timing = dict.fromkeys(("sensing", "controllers", "bus", "physics", "metrics"), 0.0)
 
@@ -485,14 +486,14 @@ class Simulation:
                 # run also ends with its line formed (SPEC §4.5)
                 converged = converged and float(moved.max()) < tol
         self.converged = converged
-        self._measure_line(pos[order], is_sorted, moved)
+        formed = self._measure_line(pos[order], is_sorted, moved)
         return RoundInfo(
             self.round,
             float(moved.max()) if len(moved) else 0.0,
             is_sorted,
             converged,
             electing,
-            bool(self.line["formed"]),
+            formed,
         )
 
     def _goal_errors(self, pos: dict[int, np.ndarray]) -> np.ndarray:
@@ -504,20 +505,39 @@ class Simulation:
             return metrics.slot_errors(self._path, pos)
         return metrics.goal_errors(self._path, pos)
 
-    def _measure_line(self, by_key: np.ndarray, is_sorted: bool, moved) -> None:
-        """SPEC §4.5: the live robots against the segment between the true min and max;
-        ``by_key``: their true positions, smallest key first."""
-        if self.shape is not None:
-            m = self.shape.measures(by_key)
-        else:
-            m = metrics.line_measures_of(by_key)
+    def _measure_line(self, by_key: np.ndarray, is_sorted: bool, moved) -> bool:
+        """SPEC §4.5: the live robots against the segment between the true min and max (or
+        the fitted shape); ``by_key``: their true positions, smallest key first. Whether
+        the line is formed this round.
+
+        A round whose path is not sorted cannot be formed, so its measures are taken only
+        if ``line`` is read: fitting a shape to 10,000 robots every round was a tenth of a
+        round while the path grew."""
+        if not is_sorted:
+            self._line, self._line_at = None, by_key
+            return False
+        m = self._line_measures(by_key)
         s = self.scenario.stop
         tol = s.line_tolerance if s.line_tolerance is not None else self.scenario.robots.radius
         settled = bool(len(moved) == 0 or float(moved.max()) < s.tolerance)
-        formed = bool(is_sorted and m["error_max"] <= tol and m["inversions"] == 0 and settled)
+        formed = bool(m["error_max"] <= tol and m["inversions"] == 0 and settled)
         if formed and self.line_round is None:
             self.line_round = self.round
-        self.line = {"formed": formed, "round": self.line_round, **m}
+        self._line = {"formed": formed, "round": self.line_round, **m}
+        return formed
+
+    def _line_measures(self, by_key: np.ndarray) -> dict[str, float | int]:
+        if self.shape is not None:
+            return self.shape.measures(by_key)
+        return metrics.line_measures_of(by_key)
+
+    @property
+    def line(self) -> dict[str, float | int | bool | None]:
+        """The line block (SPEC §4.5) of the last round; empty before the first."""
+        if self._line is None:
+            m = self._line_measures(self._line_at)
+            self._line = {"formed": False, "round": self.line_round, **m}
+        return self._line
 
     # -------------------------------------------------------------------- run
     def run(
