@@ -5,9 +5,9 @@ from __future__ import annotations
 import gc
 import math
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import partial
 
 import numpy as np
@@ -561,7 +561,28 @@ class Simulation:
                     break
         return self.result(time.perf_counter() - t0, interrupted)
 
-    def result(self, wall_time: float, interrupted: bool = False) -> Result:
+    def run_each(self, untils: Sequence[str]) -> dict[str, Result]:
+        """One run for several stop criteria (``stop.until`` values): the trajectory does
+        not depend on when a run stops, so each result is taken in the round its criterion
+        is met, and the run goes on until the last is met or ``stop.max_rounds``. Each is
+        the result a run stopped by it alone would give, wall time apart."""
+        limit = self.scenario.stop.max_rounds
+        t0 = time.perf_counter()
+        out: dict[str, Result] = {}
+        with collector_paused():
+            while self.round < limit and len(out) < len(set(untils)):
+                info = self.step()
+                for until in untils:
+                    if until not in out and (
+                        info.line_formed if until == "line" else info.converged
+                    ):
+                        out[until] = self.result(time.perf_counter() - t0, until=until)
+        last = self.result(time.perf_counter() - t0) if len(out) < len(set(untils)) else None
+        return {u: out.get(u) or replace(last, until=u) for u in untils}  # type: ignore[arg-type]
+
+    def result(
+        self, wall_time: float, interrupted: bool = False, until: str | None = None
+    ) -> Result:
         s = self.scenario
         pos = self.positions_by_id()
         on_path = set(self._path)
@@ -618,7 +639,7 @@ class Simulation:
             min_clearance_obstacle=round(clear_ob, 6) if np.isfinite(clear_ob) else None,
             line={k: (round(v, 6) if isinstance(v, float) else v) for k, v in self.line.items()},
             rule=s.sorting.rule,
-            until=s.stop.until,
+            until=until or s.stop.until,
             contact_steps={
                 "robot_robot": self.world.robot_robot_steps,
                 "robot_obstacle": self.world.robot_obstacle_steps,

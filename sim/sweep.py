@@ -16,7 +16,7 @@ import traceback
 from collections.abc import Iterable
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from controllers.avoidance import FILTERS
@@ -69,17 +69,50 @@ class Job:
 
 def run_job(job: Job) -> dict:
     """Run one job; never raises: a crash comes back as a failure record."""
-    try:
-        from sim.loop import run
+    return run_group([job])[0]
 
-        result = run(job.scenario()).to_dict()
-        return {"key": job.key, "file": job.file, "status": "ok", "result": result}
+
+def run_group(jobs: list[Job]) -> list[dict]:
+    """Run jobs that differ only in their stop criterion (``stop.until``) as one run, as
+    the run does not depend on when it stops (``Simulation.run_each``): Table 1's FGM
+    column and its line column are one trajectory. Never raises: a crash comes back as
+    a failure record for each job."""
+    try:
+        from sim.loop import Simulation
+
+        scenarios = [j.scenario() for j in jobs]
+        results = Simulation(scenarios[0]).run_each([s.stop.until for s in scenarios])
+        return [
+            {
+                "key": j.key,
+                "file": j.file,
+                "status": "ok",
+                "result": results[s.stop.until].to_dict(),
+            }
+            for j, s in zip(jobs, scenarios, strict=True)
+        ]
     except Exception as exc:  # a failed run is data, not the end of the sweep
         msg = str(exc) if isinstance(exc, ScenarioError) else f"{type(exc).__name__}: {exc}"
-        return {
-            "key": job.key, "file": job.file, "status": "failed", "seed": job.seed,
-            "avoidance": job.avoidance, "error": msg, "traceback": traceback.format_exc(),
-        }  # fmt: skip
+        return [
+            {
+                "key": j.key,
+                "file": j.file,
+                "status": "failed",
+                "seed": j.seed,
+                "avoidance": j.avoidance,
+                "error": msg,
+                "traceback": traceback.format_exc(),
+            }
+            for j in jobs
+        ]
+
+
+def groups_of(jobs: list[Job]) -> list[list[Job]]:
+    """Jobs grouped by everything but their stop criterion, in the order first seen."""
+    by: dict[Job, list[Job]] = {}
+    for j in jobs:
+        by.setdefault(replace(j, until=None), []).append(j)
+    return list(by.values())
 
 
 def row_of(record: dict) -> dict:
@@ -276,15 +309,15 @@ def run_jobs(jobs: list[Job], out: str | Path, pool: Executor, progress: bool = 
         from tqdm import tqdm
 
         bar = tqdm(total=len(todo), unit="run", desc="sweep")
-    futures = [pool.submit(run_job, j) for j in todo]
+    futures = [pool.submit(run_group, g) for g in groups_of(todo)]
     for fut in as_completed(futures):
-        rec = fut.result()
-        store.save(rec)
-        store.append(rec)
-        counts[rec["status"] if rec["status"] == "ok" else "failed"] += 1
-        if bar is not None:
-            bar.update(1)
-            bar.set_postfix(failed=counts["failed"])
+        for rec in fut.result():
+            store.save(rec)
+            store.append(rec)
+            counts[rec["status"] if rec["status"] == "ok" else "failed"] += 1
+            if bar is not None:
+                bar.update(1)
+                bar.set_postfix(failed=counts["failed"])
     if bar is not None:
         bar.close()
     store.write_table(parquet=True)

@@ -9,7 +9,7 @@ import time
 
 import pytest
 
-from sim.sweep import Job, Store, executor, run_job, sweep
+from sim.sweep import Job, Store, executor, groups_of, run_group, run_job, sweep
 
 FAST = "scenarios/paper-15.yaml"
 
@@ -47,6 +47,22 @@ def test_same_job_same_row():
     from sim.sweep import row_of
 
     assert row_of(run_job(job)) == row_of(run_job(job))
+
+
+def test_jobs_that_differ_in_their_stop_share_one_run_and_give_each_own_result():
+    """Table 1's FGM column and its line column run once: each record must be the one its
+    job alone gives, though the two stop in different rounds."""
+    goal, line = Job(FAST, 0, "fgm", rule="paper"), Job(FAST, 0, "fgm", rule="paper", until="line")
+    assert groups_of([goal, Job(FAST, 1, "fgm"), line]) == [[goal, line], [Job(FAST, 1, "fgm")]]
+    shared = run_group([goal, line])
+    alone = [run_job(goal), run_job(line)]
+    for rec in shared + alone:
+        rec["result"].pop("wall_time_s")
+    assert shared == alone
+    a, b = (r["result"] for r in shared)
+    assert (a["until"], b["until"]) == ("goal", "line")
+    assert a["converged"] and not a["line"]["formed"] and b["line"]["formed"]
+    assert a["rounds"] < b["rounds"]
 
 
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
