@@ -383,7 +383,7 @@ class Simulation:
         self.neighbour_count = 2 * len(comm_pairs) / max(1, len(ids))
         t3 = clock()
 
-        self.waits += int(sum(waited))
+        self.waits += int(np.count_nonzero(waited))
         c, s = np.cos(heads), np.sin(heads)
         world_steps = np.column_stack(
             [c * steps[:, 0] - s * steps[:, 1], s * steps[:, 0] + c * steps[:, 1]]
@@ -479,7 +479,7 @@ class Simulation:
         converged = False
         tol = self.scenario.stop.tolerance
         if is_sorted:
-            errs = self._goal_errors(dict(zip(ids, pos, strict=True)))
+            errs = self._goal_errors(pos[path])
             converged = bool(np.all(errs <= tol))
             if self.scenario.sorting.rule == "slots" and len(moved):
                 # a robot still stepping toward its slot has not converged: so a converged
@@ -496,31 +496,33 @@ class Simulation:
             formed,
         )
 
-    def _goal_errors(self, pos: dict[int, np.ndarray]) -> np.ndarray:
+    def _goal_errors(self, p: np.ndarray) -> np.ndarray:
         """Distance of each path robot from its goal point under the run's rule, from the
-        truth: the midpoint of its path neighbours (paper) or its slot (slots)."""
+        truth: the midpoint of its path neighbours (paper) or its slot (slots); ``p``: the
+        main path's true positions, from the root."""
         if self.shape is not None:
-            return self.shape.slot_errors(np.array([pos[i] for i in self._path]).reshape(-1, 2))
+            return self.shape.slot_errors(p)
         if self.scenario.sorting.rule == "slots":
-            return metrics.slot_errors(self._path, pos)
-        return metrics.goal_errors(self._path, pos)
+            return metrics.slot_errors(p)
+        return metrics.goal_errors(p)
 
     def _measure_line(self, by_key: np.ndarray, is_sorted: bool, moved) -> bool:
         """SPEC §4.5: the live robots against the segment between the true min and max (or
         the fitted shape); ``by_key``: their true positions, smallest key first. Whether
         the line is formed this round.
 
-        A round whose path is not sorted cannot be formed, so its measures are taken only
-        if ``line`` is read: fitting a shape to 10,000 robots every round was a tenth of a
-        round while the path grew."""
-        if not is_sorted:
+        A round whose path is not sorted, or whose robots still move, cannot be formed, so
+        its measures are taken only if ``line`` is read: fitting a shape to 10,000 robots
+        every round was a tenth of a round while the path grew, and the line's measures a
+        tenth of a round of 15 robots."""
+        s = self.scenario.stop
+        settled = bool(len(moved) == 0 or float(moved.max()) < s.tolerance)
+        if not (is_sorted and settled):
             self._line, self._line_at = None, by_key
             return False
         m = self._line_measures(by_key)
-        s = self.scenario.stop
         tol = s.line_tolerance if s.line_tolerance is not None else self.scenario.robots.radius
-        settled = bool(len(moved) == 0 or float(moved.max()) < s.tolerance)
-        formed = bool(m["error_max"] <= tol and m["inversions"] == 0 and settled)
+        formed = bool(m["error_max"] <= tol and m["inversions"] == 0)
         if formed and self.line_round is None:
             self.line_round = self.round
         self._line = {"formed": formed, "round": self.line_round, **m}
@@ -594,7 +596,7 @@ class Simulation:
         ] + [self.removed[rid] for rid in sorted(self.removed)]
         self._fold_travel()
         travel = list(self.travel.values())
-        errs = self._goal_errors(pos)
+        errs = self._goal_errors(np.array([pos[i] for i in self._path]).reshape(-1, 2))
         clearance = self.world.min_clearance
         clear_ob = self.world.min_clearance_obstacle
         return Result(

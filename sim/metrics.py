@@ -11,15 +11,23 @@ from numba import njit
 NONE = -1
 
 
+@njit(cache=True)
 def parent_rows(ids: np.ndarray, parents: np.ndarray) -> np.ndarray:
-    """Each robot's parent as a row of ``ids``: -1 for none (a root), -2 for a parent
-    that is not among ``ids``."""
-    if len(ids) == 0:
-        return np.zeros(0, np.int64)
-    order = np.argsort(ids, kind="stable")
-    at = np.minimum(np.searchsorted(ids[order], parents), len(ids) - 1)
-    found = ids[order][at] == parents
-    return np.where(found, order[at], np.where(parents == NONE, -1, -2)).astype(np.int64)
+    """Each robot's parent as a row of ``ids`` (distinct): -1 for none (a root), -2 for a
+    parent that is not among ``ids``."""
+    n = len(ids)
+    out = np.empty(len(parents), np.int64)
+    if n == 0:
+        return out
+    order = np.argsort(ids, kind="mergesort")
+    by_id = ids[order]
+    for k in range(len(parents)):
+        at = min(np.searchsorted(by_id, parents[k]), n - 1)
+        if by_id[at] == parents[k]:
+            out[k] = order[at]
+        else:
+            out[k] = -1 if parents[k] == NONE else -2
+    return out
 
 
 @njit(cache=True)
@@ -105,11 +113,11 @@ def is_sorted(path: list[int], keys: dict[int, tuple[float, int]]) -> bool:
     return all(a < b for a, b in itertools.pairwise(ks))
 
 
-def goal_errors(path: list[int], pos: dict[int, np.ndarray]) -> np.ndarray:
-    """Distance of each interior path robot to the midpoint of its path neighbours."""
-    if len(path) < 3:
+def goal_errors(p: np.ndarray) -> np.ndarray:
+    """Distance of each interior path robot to the midpoint of its path neighbours; ``p``:
+    the path's positions, from the root."""
+    if len(p) < 3:
         return np.zeros(0)
-    p = np.array([pos[i] for i in path])
     mid = (p[:-2] + p[2:]) / 2
     return np.hypot(*(p[1:-1] - mid).T)
 
@@ -154,13 +162,13 @@ def order_along_line(positions: np.ndarray) -> np.ndarray:
     return np.argsort((positions - a) @ axis, kind="stable")
 
 
-def slot_errors(path: list[int], pos: dict[int, np.ndarray]) -> np.ndarray:
+def slot_errors(p: np.ndarray) -> np.ndarray:
     """Distance of each interior path robot to its slot: rank / (length - 1) of the way
-    along the segment between the true positions of the path's two ends."""
-    if len(path) < 3:
+    along the segment between the true positions of the path's two ends; ``p``: the
+    path's positions, from the root."""
+    if len(p) < 3:
         return np.zeros(0)
-    p = np.array([pos[i] for i in path])
-    f = np.arange(1, len(path) - 1) / (len(path) - 1)
+    f = np.arange(1, len(p) - 1) / (len(p) - 1)
     slots = p[0] + f[:, None] * (p[-1] - p[0])
     return np.hypot(*(p[1:-1] - slots).T)
 
