@@ -131,7 +131,9 @@ def main(
         raise ScenarioError("--goal-pairs", f"must be >= 1, got {goal_pairs}")
     wanted = jobs(list(PAPER), seeds, goal_pairs, rule)
     with executor(workers, scheduler) as pool:
-        counts = run_jobs(wanted, out, pool)
+        # the largest swarms first: their runs are the longest, and the pool's last
+        # minutes are then many short runs, not one long one
+        counts = run_jobs(wanted[::-1], out, pool)
     keys = {j.key for j in wanted}
     records = [r for r in Store(out).records() if r["key"] in keys]
     if goal_pairs != 1 or rule != "paper":
