@@ -164,9 +164,13 @@ class RecordBus(Bus):
             at = np.minimum(at, len(senders) - 1)
             has = senders[order][at] == id_arr
             row = np.where(has, order[at], -1)
-        src, dst, edges = self._on_air(has, pairs)
-        by, ptr = grouped(dst, n)
-        inbox = slot * self.width + row[src[by]].astype(np.int64)
+        if self.drop > 0:
+            src, dst, edges = self._on_air(has, pairs)
+            by, ptr = grouped(dst, n)
+            inbox = slot * self.width + row[src[by]].astype(np.int64)
+        else:  # nothing drawn, nothing lost: the same arrays in one compiled pass
+            src, dst, edges, inbox, ptr = _lossless(pairs, has, row, n, slot * self.width)
+            self.delivered += len(edges)
         return RecordDelivery(inbox, ptr, src, dst, edges, self.log)
 
     def keep(self, refs: np.ndarray, start: np.ndarray, count: np.ndarray, sending: int) -> None:
@@ -216,6 +220,31 @@ class RecordBus(Bus):
 
     def forget(self, rid: int) -> None:
         self._senders = [np.where(s == rid, -1, s) for s in self._senders]
+
+
+@njit(cache=True)
+def _lossless(pairs, has, row, n: int, base: int):
+    """``_on_air`` on a bus that loses nothing, then its copies grouped by receiver
+    (``grouped``) as rows of the log: (src, dst, edges, inbox, ptr)."""
+    p = len(pairs)
+    count = 0
+    for e in range(2 * p):
+        if has[pairs[e, 0] if e < p else pairs[e - p, 1]]:
+            count += 1
+    src = np.empty(count, pairs.dtype)
+    dst = np.empty(count, pairs.dtype)
+    edges = np.empty(count, np.intp)
+    k = 0
+    for e in range(2 * p):
+        a, b = (pairs[e, 0], pairs[e, 1]) if e < p else (pairs[e - p, 1], pairs[e - p, 0])
+        if has[a]:
+            src[k], dst[k], edges[k] = a, b, e
+            k += 1
+    by, ptr = grouped(dst, n)
+    inbox = np.empty(count, np.int64)
+    for k in range(count):
+        inbox[k] = base + row[src[by[k]]]
+    return src, dst, edges, inbox, ptr
 
 
 @njit(cache=True)

@@ -366,7 +366,7 @@ class Simulation:
         self._was_connected = connected
 
         if self.engine is not None:
-            steps, waited, t1, t2 = self._engine_round(ids, pos, heads, pairs, comm)
+            steps, waited, t1, t2 = self._engine_round(ids, pos, heads, pairs, comm, comm_pairs)
         else:
             delivery = self.bus.deliver_edges(ids, comm_pairs)
             sensed = self._sense(ids, pos, heads, pairs, heard_mask(pairs, comm, delivery.edges))
@@ -409,11 +409,11 @@ class Simulation:
             ids, pos, heads, pairs, hw.comm_range, hw.sense_range, noise, rng, heard, self._dist
         )
 
-    def _engine_round(self, ids, pos, heads, pairs, comm) -> tuple:
+    def _engine_round(self, ids, pos, heads, pairs, comm, comm_pairs) -> tuple:
         """The round on the array engine: the same bus, sensing and walls as for objects.
         Returns the steps, who waited, and when sensing and the controllers were done."""
         assert self.engine is not None and isinstance(self.bus, RecordBus)
-        delivery = self.bus.deliver_records(ids, pairs[comm])
+        delivery = self.bus.deliver_records(ids, comm_pairs)
         sensed = self._sense(ids, pos, heads, pairs, heard_mask(pairs, comm, delivery.edges))
         wall_ptr, wall_xy = self._walls_in_view(pos, heads)
         t1 = time.perf_counter()

@@ -234,6 +234,8 @@ class World:
         pb.get_space_arbiters(self.space, _TOUCH, buf)
         named = np.frombuffer(buf.int_buf(), dtype=np.uintp)
         out = np.zeros(len(self.bodies), dtype=bool)
+        if len(named) == 0:  # the usual round with avoidance; np.isin alone costs 20 us
+            return out
         for i in np.flatnonzero(np.isin(self._body_ids, named)).tolist():
             found: list[pymunk.Arbiter] = []
             self.bodies[i].each_arbiter(found.append)

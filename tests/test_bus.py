@@ -97,3 +97,27 @@ def test_a_record_bus_keeps_what_robots_still_refer_to():
         d = round_(more, stamp)
     assert bus.archived == 1 and d.log[refs[:1]]["sn"].tolist() == [11]
     assert set(d.log[d.inbox]["seq"]) == {4 + 3 * PACK - 3}  # sent two rounds before
+
+
+def test_a_lossless_round_is_the_lossy_path_with_nothing_lost():
+    """The compiled pass for a bus that loses nothing gives the arrays of ``_on_air`` and
+    ``grouped``, the path a lossy bus still takes, on random pairs and senders."""
+    from sim.bus import _lossless
+    from sim.sensing import grouped
+
+    rng = np.random.default_rng(5)
+    bus = Bus(drop=0.0, delay=0, rng=rng)
+    copies = 0
+    for n in (2, 7, 40):
+        pairs = np.array([(i, j) for i in range(n) for j in range(i + 1, n) if rng.random() < 0.4])
+        pairs = pairs.reshape(-1, 2).astype(np.intp)
+        has = rng.random(n) < 0.7
+        row = np.where(has, rng.permutation(n), -1).astype(np.int64)
+        src, dst, edges = bus._on_air(has, pairs)
+        by, ptr = grouped(dst, n)
+        inbox = 100 + row[src[by]].astype(np.int64)
+        got = _lossless(pairs, has, row, n, 100)
+        for a, b in zip(got, (src, dst, edges, inbox, ptr), strict=True):
+            assert a.dtype == b.dtype and np.array_equal(a, b)
+        copies += len(edges)
+    assert copies > 100
