@@ -40,6 +40,7 @@ from sim.sensing import (
     readings_of,
     sense_arrays,
     walls_in_view,
+    within,
 )
 from sim.world import World
 
@@ -353,9 +354,8 @@ class Simulation:
         if len(pairs):
             d = pair_distances(pos, pairs)
             self._dist = d
-            comm = np.flatnonzero(d <= p.hardware.comm_range)
-            comm_pairs = pairs[comm]
-            close = pairs[d <= 2 * p.hardware.radius + 4 * p.hardware.speed]
+            hw = p.hardware
+            comm, comm_pairs, close = within(pairs, d, hw.comm_range, 2 * hw.radius + 4 * hw.speed)
         else:
             comm_pairs = close = pairs
             comm = np.empty(0, dtype=np.intp)

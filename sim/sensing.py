@@ -32,6 +32,30 @@ def pair_distances(positions: np.ndarray, pairs: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
+def within(pairs: np.ndarray, dist: np.ndarray, comm_range: float, close_range: float):
+    """The pairs in comm range (their indices among ``pairs``, and the pairs) and those
+    close enough to touch this round, in pair order: what ``flatnonzero`` and two
+    gathers give, in one pass."""
+    nc = nk = 0
+    for k in range(len(pairs)):
+        nc += dist[k] <= comm_range
+        nk += dist[k] <= close_range
+    comm = np.empty(nc, np.intp)
+    comm_pairs = np.empty((nc, 2), pairs.dtype)
+    close = np.empty((nk, 2), pairs.dtype)
+    c = q = 0
+    for k in range(len(pairs)):
+        if dist[k] <= comm_range:
+            comm[c] = k
+            comm_pairs[c, 0], comm_pairs[c, 1] = pairs[k, 0], pairs[k, 1]
+            c += 1
+        if dist[k] <= close_range:
+            close[q, 0], close[q, 1] = pairs[k, 0], pairs[k, 1]
+            q += 1
+    return comm, comm_pairs, close
+
+
+@njit(cache=True)
 def walls_in_view(
     positions: np.ndarray, headings: np.ndarray, segs: np.ndarray, reach: float
 ) -> tuple[np.ndarray, np.ndarray]:

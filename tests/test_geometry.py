@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from sim.obstacles import distance_to_segments
-from sim.sensing import neighbour_pairs, pair_distances
+from sim.sensing import neighbour_pairs, pair_distances, within
 
 
 def test_point_to_segment_distances_by_hand():
@@ -60,3 +60,16 @@ def test_clearance_from_walls_circles_and_polygons_by_hand():
     # near the left wall; at the circle's centre; 3 off the circle; in the square's middle
     # (negative: inside); 4 above the square
     assert np.allclose(obstacle_clearance(pts, s), [2.0, -5.0, 3.0, -5.0, 4.0])
+
+
+def test_pairs_within_comm_range_and_within_reach_of_touching():
+    """``within`` picks the pairs a round uses as numpy's masks would, in pair order."""
+    rng = np.random.default_rng(2)
+    pos = rng.uniform(0, 60, (300, 2))
+    pairs = neighbour_pairs(pos, 25.0)
+    d = pair_distances(pos, pairs)
+    comm, comm_pairs, close = within(pairs, d, 20.0, 5.0)
+    assert 0 < len(close) < len(comm_pairs) < len(pairs)
+    assert np.array_equal(comm, np.flatnonzero(d <= 20.0)) and comm.dtype == np.intp
+    assert np.array_equal(comm_pairs, pairs[d <= 20.0]) and comm_pairs.dtype == pairs.dtype
+    assert np.array_equal(close, pairs[d <= 5.0])
