@@ -54,6 +54,10 @@ class RoundInfo:
     electing: bool
     line_formed: bool = False
 
+    def meets(self, until: str) -> bool:
+        """Whether a run stopped by ``until`` (``stop.until``) stops in this round."""
+        return self.line_formed if until == "line" else self.converged
+
 
 @contextmanager
 def collector_paused() -> Iterator[None]:
@@ -556,7 +560,7 @@ class Simulation:
                 info = self.step()
                 if on_round is not None:
                     on_round(self, info)
-                if info.line_formed if self.scenario.stop.until == "line" else info.converged:
+                if info.meets(self.scenario.stop.until):
                     break
                 if should_stop is not None and should_stop():
                     interrupted = True
@@ -570,17 +574,17 @@ class Simulation:
         the result a run stopped by it alone would give, wall time apart."""
         limit = self.scenario.stop.max_rounds
         t0 = time.perf_counter()
-        out: dict[str, Result] = {}
+        wanted, out = set(untils), dict[str, Result]()
         with collector_paused():
-            while self.round < limit and len(out) < len(set(untils)):
+            while self.round < limit and len(out) < len(wanted):
                 info = self.step()
-                for until in untils:
-                    if until not in out and (
-                        info.line_formed if until == "line" else info.converged
-                    ):
+                for until in wanted - out.keys():
+                    if info.meets(until):
                         out[until] = self.result(time.perf_counter() - t0, until=until)
-        last = self.result(time.perf_counter() - t0) if len(out) < len(set(untils)) else None
-        return {u: out.get(u) or replace(last, until=u) for u in untils}  # type: ignore[arg-type]
+        if len(out) < len(wanted):  # the rest ran to max_rounds
+            last = self.result(time.perf_counter() - t0)
+            out |= {u: replace(last, until=u) for u in wanted - out.keys()}
+        return {u: out[u] for u in untils}
 
     def result(
         self, wall_time: float, interrupted: bool = False, until: str | None = None
