@@ -62,7 +62,6 @@ class Message:
     probe_at: Vec | None = None
     to_min: Vec | None = None  # vector to the min along the primary tree (None: unknown)
     to_max: Vec | None = None  # vector to the max along the path (None: unknown)
-    to_next: Vec | None = None  # on a shape, vector to my path successor (None: unknown)
     length: int = 0  # robots on the main path, passed back from the max (0: not known)
     # ``slots`` rule: the tree neighbours whose edges held my step back last round; they come
     # my way, so that a chain can follow a robot out of a pocket instead of pinning it

@@ -59,9 +59,6 @@ MESSAGE = np.dtype(
         ("max_x", np.float64),
         ("max_y", np.float64),
         ("length", np.int32),
-        ("has_next", np.bool_),
-        ("next_x", np.float64),
-        ("next_y", np.float64),
         ("ntug", np.int32),
         ("tug", np.int32, (TUG,)),
         ("follows", np.int32),
@@ -183,9 +180,6 @@ STATE = np.dtype(
         ("max_x", np.float64),
         ("max_y", np.float64),
         ("length", np.int64),
-        ("has_next", np.bool_),  # on a shape, the vector to my path successor
-        ("next_x", np.float64),
-        ("next_y", np.float64),
         ("span", np.int64),  # the path's length as I last knew it
         ("has_children", np.bool_),  # at the last convergecast
         # my slot, filtered, and the lane beside the line
@@ -376,7 +370,6 @@ OPTIONAL = {
     "theta": ("has_theta", ("theta",)),
     "to_min": ("has_min", ("min_x", "min_y")),
     "to_max": ("has_max", ("max_x", "max_y")),
-    "to_next": ("has_next", ("next_x", "next_y")),
     "probe_at": ("has_probe", ("probe_x", "probe_y")),
     "succ_key": ("succ", ("succ_v", "succ_s")),
     "_goal_est": ("has_est", ("est_x", "est_y")),

@@ -321,8 +321,6 @@ def _moved(me, L, H, ht, S, P, sx: float, sy: float) -> None:
             me.min_x, me.min_y = me.min_x - wx, me.min_y - wy
         if me.has_max:
             me.max_x, me.max_y = me.max_x - wx, me.max_y - wy
-        if me.has_next:
-            me.next_x, me.next_y = me.next_x - wx, me.next_y - wy
 
 
 @njit(cache=True)
@@ -349,7 +347,6 @@ def broadcast(me, P, out) -> None:
     out.has_min, out.min_x, out.min_y = sl and me.has_min, me.min_x, me.min_y
     out.has_max, out.max_x, out.max_y = sl and me.has_max, me.max_x, me.max_y
     out.length = me.length if sl else 0
-    out.has_next, out.next_x, out.next_y = P.shaped and me.has_next, me.next_x, me.next_y
     out.ntug = me.nheld if sl else 0
     for q in range(TUG):
         out.tug[q] = me.held[q] if q < out.ntug else NONE

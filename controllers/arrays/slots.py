@@ -181,12 +181,6 @@ def chain(me, L, H, ht, S, P) -> None:
     me.succ = fi >= 0
     if fi >= 0:
         me.succ_v, me.succ_s = L[H[fi].at].key_v, H[fi].sn
-    me.has_next = False
-    if P.shaped and me.on_path and fi >= 0 and me.has_theta:
-        jn = seen_at(me, S, me.fparent)
-        if jn >= 0:
-            me.has_next = True
-            me.next_x, me.next_y = turn(S[jn].x, S[jn].y, me.theta)
     me.has_min = False
     closing = onward(me.closing)
     me.top_v, me.top_s = me.key_v, me.sn
@@ -464,11 +458,6 @@ def shape_wait(me, L, H, S, P, px: float, py: float, d: int, bracketed: bool, be
             return beside_parent(me, L, H, S, P, px, py)
         tx, ty = turn(nx - hx, ny - hy, -me.theta)
         return beside_gap(px, py, px + tx, py + ty, P.beside)
-    pm = L[H[find(H, me.nheard, me.parent)].at]
-    tx, ty = turn(pm.next_x, pm.next_y, -me.theta)
-    if not below and pm.has_next and hypot(tx, ty) > P.seek:
-        # a long edge to my parent's successor, which I jump on to: near its end
-        return beside_gap(px + tx / 2, py + ty / 2, px + tx, py + ty, P.beside)
     hops = max(1, int(np.rint(P.seek / (P.spacing * me.factor * stretch(me, P)))))
     f = d - hops if below else d + hops
     oka, pax, pay = shape_slot(me, P, f - 1)

@@ -536,9 +536,6 @@ def jump(me, L, H, ht, S, P, mep: int, pi: int) -> int:
             continue  # behind a descent: to leave, not to grow
         if not in_reach(me, L, H, S, P, m.sn, True, True):
             continue
-        j = seen_at(me, S, m.sn)
-        if P.shaped and across(me, P, S[j].x, S[j].y):
-            continue  # I could only wait there, and ``reattach`` would take me back
         if is_above_of(me, L, H, ht, P, me.sn, m.parent):
             continue
         brackets_me = m.succ and key_lt(me.key_v, me.sn, m.succ_v, m.succ_s)

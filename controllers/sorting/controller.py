@@ -95,7 +95,6 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.succ_key: Key | None = None
         self.to_min: Vec | None = None
         self.to_max: Vec | None = None
-        self.to_next: Vec | None = None
         self.length = 0
         self.span = 0  # the path's length as I last knew it (``trees._chain``)
         self.top: Key = self.key  # the largest key from the root down to me (``trees._chain``)
@@ -181,8 +180,6 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
                 self.to_min = (self.to_min[0] - wx, self.to_min[1] - wy)
             if self.to_max is not None:
                 self.to_max = (self.to_max[0] - wx, self.to_max[1] - wy)
-            if self.to_next is not None:
-                self.to_next = (self.to_next[0] - wx, self.to_next[1] - wy)
         return self._message()
 
     def _recall(self, readings: Readings) -> Readings:
@@ -283,7 +280,6 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
             probe_at=self.probe_at if self._theta_root == self.root else None,
             to_min=self.to_min if self.slots else None,
             to_max=self.to_max if self.slots else None,
-            to_next=self.to_next if self.shaped else None,
             length=self.length if self.slots else 0,
             tug=self.held_by,
             need=self.need,

@@ -444,18 +444,6 @@ class Motion:
                 return self._beside_parent(pp, nb)
             tx, ty = turn((nxt[0] - here[0], nxt[1] - here[1]), -self.theta)
             return beside_gap(pp, (pp[0] + tx, pp[1] + ty), self.opts.beside)
-        to_next = turn(pm.to_next, -self.theta) if pm.to_next is not None else None
-        if self.key > pm.key and to_next is not None and math.hypot(*to_next) > self.opts.seek:
-            # my parent's successor is below my key, so I jump on along the path: I wait
-            # beside the edge to it, near its end, where I can reach the successor. The
-            # shape's slots say where that edge will lie, not where it is: on a path
-            # still far from its slots (a loose spiral's hops are up to a tree edge long),
-            # robots waiting a few slots on from their parent trailed it and were seldom
-            # in reach of its successor (spiral-2000, seed 0, round 700: 32 of 1,014).
-            # On an edge shorter than that, the slots are near enough
-            tx, ty = to_next
-            near = (pp[0] + tx / 2, pp[1] + ty / 2)
-            return beside_gap(near, (pp[0] + tx, pp[1] + ty), self.opts.beside)
         # a few slots on from my parent, toward the robots I must hear to jump on, and
         # beside the shape on my side of it, not in the way of the robots on it
         hops = max(1, round(self.opts.seek / (self.opts.spacing * self.factor * self._stretch)))

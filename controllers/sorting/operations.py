@@ -311,10 +311,6 @@ class Operations:
                 or (m.succ_key is not None and m.succ_key < m.key)  # about to be repaired
                 or _behind(m.top, m.key)  # behind a descent: to leave, not to grow
                 or not self._in_reach(sn, rd, True, True)
-                # across a ring or a square I could only wait, and ``_reattach`` would
-                # take me back to my own side: a robot of square-80 seed 4 swapped between
-                # the two every four rounds (at round 1,500), and the square never formed
-                or (self.shaped and self._across(rd.neighbours[sn]))
                 or self.sn in self._ancestors(m.parent)
             ):
                 continue

@@ -239,11 +239,6 @@ class Trees:
         fm = self._fresh(self.fparent) if self.fparent != NONE else None
         self.succ_key = fm.key if fm is not None else None
         th = self.theta
-        # on a shape, where my successor is: a branch robot that must jump on past me
-        # waits near it (``motion._shape_wait``)
-        self.to_next = None
-        if self.shaped and self.on_path and fm is not None and th is not None:
-            self.to_next = turn(nb[self.fparent], th) if self.fparent in nb else None
         self.to_min = None
         # a round without word from up the tree keeps my count of rounds going
         closing = onward(self.closing)
