@@ -574,16 +574,17 @@ class Simulation:
         the result a run stopped by it alone would give, wall time apart."""
         limit = self.scenario.stop.max_rounds
         t0 = time.perf_counter()
-        wanted, out = set(untils), dict[str, Result]()
+        wanted = list(dict.fromkeys(untils))  # once each, in the order given
+        out: dict[str, Result] = {}
         with collector_paused():
             while self.round < limit and len(out) < len(wanted):
                 info = self.step()
-                for until in wanted - out.keys():
-                    if info.meets(until):
+                for until in wanted:
+                    if until not in out and info.meets(until):
                         out[until] = self.result(time.perf_counter() - t0, until=until)
         if len(out) < len(wanted):  # the rest ran to max_rounds
             last = self.result(time.perf_counter() - t0)
-            out |= {u: replace(last, until=u) for u in wanted - out.keys()}
+            out |= {u: replace(last, until=u) for u in wanted if u not in out}
         return {u: out[u] for u in untils}
 
     def result(
