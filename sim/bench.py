@@ -7,6 +7,7 @@ n = 60, and against bare pymunk in the same process) are what to compare across 
 from __future__ import annotations
 
 import gc
+import itertools
 import math
 import time
 
@@ -19,7 +20,11 @@ from sim.world import World
 
 
 def bench_scenario(
-    n: int, seed: int = 0, avoidance: str = "none", rule: str | None = None
+    n: int,
+    seed: int = 0,
+    avoidance: str = "none",
+    rule: str | None = None,
+    drive: str = "joint",
 ) -> sc.Scenario:
     side = 100.0 * math.sqrt(n / 60.0)  # constant density: the paper's 60 robots in 100 x 100
     doc: dict = {
@@ -28,6 +33,7 @@ def bench_scenario(
         "world": {"size": [side, side]},
         "robots": {"count": n, "fit_line": False},
         "avoidance": {"method": avoidance},
+        "physics": {"drive": drive},
     }
     if rule is not None:
         doc["sorting"] = {"rule": rule}
@@ -42,17 +48,20 @@ def _step_bare(s: sc.Scenario, positions: dict, rounds: int, rng: np.random.Gene
         s.physics.round_dt,
         s.physics.substeps,
         s.robots.speed,
+        drive=s.physics.drive,
     )
     for rid, p in positions.items():
         w.add_robot(rid, p, 0.0)
     n = len(w.ids)
+    w.positions()  # finds the bodies' rows in the space, for the servo
     dt = s.physics.round_dt / s.physics.substeps
     t0 = time.perf_counter()
     for _ in range(rounds):
         v = rng.uniform(-1, 1, (n, 2)) * s.robots.speed / s.physics.round_dt * 0.1
-        for c, (vx, vy) in zip(w.controls, v, strict=True):
+        for c, (vx, vy) in zip(w.controls, v, strict=False):  # none under the servo
             c.velocity = (float(vx), float(vy))
         for _ in range(s.physics.substeps):
+            w.drive_step(v, dt)  # nothing under the joint drive
             w.space.step(dt)
     return time.perf_counter() - t0
 
@@ -64,13 +73,15 @@ def peak_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
-def measure(n: int, avoidance: str, rounds: int, rule: str | None = None) -> dict:
+def measure(
+    n: int, avoidance: str, rounds: int, rule: str | None = None, drive: str = "joint"
+) -> dict:
     """One row: ``rounds`` rounds after the election, and bare pymunk on the same discs.
 
     A row has its process to itself (``_fresh``), so the array engine takes every core, as
     in ``swarmorder run``; a pool's process would run it on one (``on_every_core``).
     """
-    sim = Simulation(bench_scenario(n, avoidance=avoidance, rule=rule))
+    sim = Simulation(bench_scenario(n, avoidance=avoidance, rule=rule, drive=drive))
     threads = 1
     if sim.engine is not None:
         threads = numba.get_num_threads()
@@ -93,6 +104,7 @@ def measure(n: int, avoidance: str, rounds: int, rule: str | None = None) -> dic
         "n": n,
         "avoidance": avoidance,
         "rule": sim.scenario.sorting.rule,
+        "drive": drive,
         "engine": "arrays" if sim.engine is not None else "objects",
         "threads": threads,
         "rounds": rounds,
@@ -112,10 +124,10 @@ def measure(n: int, avoidance: str, rounds: int, rule: str | None = None) -> dic
     return row
 
 
-def physics_only(n: int, rounds: int) -> dict:
+def physics_only(n: int, rounds: int, drive: str = "joint") -> dict:
     """A row for pymunk alone: ``n`` discs on a jittered grid at the paper's density, no
     controllers (the swarm's own size limit is the controllers, not the physics)."""
-    s = bench_scenario(n)
+    s = bench_scenario(n, drive=drive)
     side = s.world.size[0]
     k = math.ceil(math.sqrt(n))
     rng = np.random.default_rng(0)
@@ -127,6 +139,7 @@ def physics_only(n: int, rounds: int) -> dict:
     return {
         "n": n,
         "avoidance": "physics-only",
+        "drive": drive,
         "rounds": rounds,
         "robot_rounds_per_s": round(n * rounds / wall, 1),
         "us_per_robot_round": round(per, 3),
@@ -168,42 +181,44 @@ def main(
     physics: list[int] | None = None,
     rules: list[str] | None = None,
     repeat: int = 1,
+    drives: list[str] | None = None,
 ) -> int:
     avoidances = avoidances or ["none", "fgm"]
     rules = rules or ["slots", "paper"]
+    drives = drives or ["joint"]
     each = f"the median of {repeat} processes per row" if repeat > 1 else "a process per row"
     print(f"rounds per size: {rounds} (after the election, so robots move); {each}")
     print(
-        f"{'n':>6} {'rule':>5} {'avoidance':>9} {'engine':>7} {'threads':>7} "
+        f"{'n':>6} {'rule':>5} {'avoidance':>9} {'drive':>5} {'engine':>7} {'threads':>7} "
         f"{'robot-rounds/s':>15} {'us/robot-round':>15} {'vs n=' + str(sizes[0]):>8} "
         f"{'physics':>8} {'controllers':>12} {'bare pymunk us/rr':>18} {'ratio':>6} "
         f"{'neighbours':>10} {'peak MB':>8}"
     )
     rows = []
-    for rule in rules:
-        for avoidance in avoidances:
-            base = None
-            for n in sizes:
-                row = median_row(
-                    [_fresh(measure, n, avoidance, rounds, rule) for _ in range(repeat)]
-                )
-                rows.append(row)
-                per = row["us_per_robot_round"]
-                base = base or per
-                print(
-                    f"{n:>6} {rule:>5} {avoidance:>9} {row['engine']:>7} {row['threads']:>7} "
-                    f"{row['robot_rounds_per_s']:>15.0f} {per:>15.1f} {per / base:>8.2f} "
-                    f"{row['physics_share']:>8.0%} {row['controllers_share']:>12.0%} "
-                    f"{row['bare_pymunk_us_per_robot_round']:>18.2f} "
-                    f"{row['ratio_to_bare']:>6.1f} {row['neighbours']:>10.1f} "
-                    f"{row['peak_rss_mb']:>8.0f}",
-                    flush=True,
-                )
-    for n in physics or []:
-        row = median_row([_fresh(physics_only, n, rounds) for _ in range(repeat)])
+    for drive, rule, avoidance in itertools.product(drives, rules, avoidances):
+        base = None
+        for n in sizes:
+            row = median_row(
+                [_fresh(measure, n, avoidance, rounds, rule, drive) for _ in range(repeat)]
+            )
+            rows.append(row)
+            per = row["us_per_robot_round"]
+            base = base or per
+            print(
+                f"{n:>6} {rule:>5} {avoidance:>9} {drive:>5} {row['engine']:>7} "
+                f"{row['threads']:>7} "
+                f"{row['robot_rounds_per_s']:>15.0f} {per:>15.1f} {per / base:>8.2f} "
+                f"{row['physics_share']:>8.0%} {row['controllers_share']:>12.0%} "
+                f"{row['bare_pymunk_us_per_robot_round']:>18.2f} "
+                f"{row['ratio_to_bare']:>6.1f} {row['neighbours']:>10.1f} "
+                f"{row['peak_rss_mb']:>8.0f}",
+                flush=True,
+            )
+    for drive, n in itertools.product(drives, physics or []):
+        row = median_row([_fresh(physics_only, n, rounds, drive) for _ in range(repeat)])
         rows.append(row)
         print(
-            f"{n:>6} {'physics':>9} {row['robot_rounds_per_s']:>15.0f} "
+            f"{n:>6} {'physics':>9} {drive:>5} {row['robot_rounds_per_s']:>15.0f} "
             f"{row['us_per_robot_round']:>15.2f}   (pymunk alone, no controllers) "
             f"{row['peak_rss_mb']:>8.0f} MB"
         )

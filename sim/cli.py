@@ -53,6 +53,9 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--json", help="write the rows here as JSON")
     bench.add_argument("--rule", default="slots,paper", help="comma-separated: slots, paper")
     bench.add_argument(
+        "--drive", default="joint", help="physics.drive, comma-separated: joint, servo"
+    )
+    bench.add_argument(
         "--repeat", type=int, default=1, help="processes per row; the medians are printed"
     )
     bench.add_argument(
@@ -243,6 +246,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "bench":
             from sim.bench import main as bench_main
             from sim.bench import render_cost
+            from sim.world import DRIVES
 
             if args.render:
                 return render_cost()
@@ -264,7 +268,12 @@ def main(argv: Sequence[str] | None = None) -> int:
                 raise ScenarioError("bench", "a comma list of paper, slots", "--rule")
             if args.repeat < 1:
                 raise ScenarioError("bench", "at least 1", "--repeat")
-            return bench_main(sizes, args.rounds, methods, args.json, physics, rules, args.repeat)
+            drives = [d.strip() for d in args.drive.split(",") if d.strip()]
+            if not drives or not set(drives) <= set(DRIVES):
+                raise ScenarioError("bench", "a comma list of joint, servo", "--drive")
+            return bench_main(
+                sizes, args.rounds, methods, args.json, physics, rules, args.repeat, drives
+            )
         if args.command == "table1":
             from sim.table1 import main as table1_main
 

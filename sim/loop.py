@@ -109,6 +109,7 @@ class Simulation:
             s.physics.substeps,
             r.speed,
             obstacle_clearance=partial(obstacles.clearance, g=obstacles.surfaces(s)),
+            drive=s.physics.drive,
         )
         for ob in s.obstacles:
             if ob.circle is not None:

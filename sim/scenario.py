@@ -142,6 +142,9 @@ class Physics(_Strict):
     round_dt: float = Field(default=0.1, gt=0)
     substeps: int = Field(default=4, ge=1)
     solid: bool = True
+    # how a disc follows its command (sim/world.py): SPEC §3's joint to a control body, or
+    # a force servo, the same in free motion and about three times as fast to step
+    drive: Literal["joint", "servo"] = "joint"
 
 
 class Stop(_Strict):
