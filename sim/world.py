@@ -6,7 +6,7 @@ blocked one is not driven through what blocks it (SPEC §3). ``drive`` says how:
   body, the usual pymunk top-down technique; the solver meets joint and contacts together;
 - ``servo``: before each physics step the disc gets the force that brings it to its command
   within the step, capped at the same limit. No control body and no joint: pymunk steps
-  10,000 such discs about three times as fast, and keeps a third less memory.
+  such discs three to five times as fast, in some 40% less memory (``swarmorder bench``).
 A free disc at its commanded velocity feels no force under either, bit for bit, so a run
 without a contact moves every disc the same under both; in contact they differ in how the
 solver shares the push, as two ways of modelling the same motors.
