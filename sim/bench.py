@@ -58,10 +58,11 @@ def _step_bare(s: sc.Scenario, positions: dict, rounds: int, rng: np.random.Gene
     t0 = time.perf_counter()
     for _ in range(rounds):
         v = rng.uniform(-1, 1, (n, 2)) * s.robots.speed / s.physics.round_dt * 0.1
-        for c, (vx, vy) in zip(w.controls, v, strict=False):  # none under the servo
-            c.velocity = (float(vx), float(vy))
+        if w.drive == "joint":
+            for c, (vx, vy) in zip(w.controls, v, strict=True):
+                c.velocity = (float(vx), float(vy))
         for _ in range(s.physics.substeps):
-            w.drive_step(v, dt)  # nothing under the joint drive
+            w.drive_step(v, dt)  # the servo's forces; nothing under the joint drive
             w.space.step(dt)
     return time.perf_counter() - t0
 

@@ -143,7 +143,7 @@ class Physics(_Strict):
     substeps: int = Field(default=4, ge=1)
     solid: bool = True
     # how a disc follows its command (sim/world.py): SPEC §3's joint to a control body, or
-    # a force servo, the same in free motion and about three times as fast to step
+    # a force servo, the same in free motion and three to five times as fast to step
     drive: Literal["joint", "servo"] = "joint"
 
 

@@ -253,9 +253,13 @@ class World:
         v[self._rows] = bodies
         if self.drive == "joint":
             v[self._control_rows] = controls
+        self._write(_VEL, v)
+
+    def _write(self, field: pb.BodyFields, values: np.ndarray) -> None:
+        """One 2-vector ``field`` of every body in the space, rows in pymunk's order."""
         buf = pb.Buffer()
-        buf.set_float_buf(v.tobytes())
-        pb.set_space_bodies(self.space, _VEL, buf)
+        buf.set_float_buf(values.tobytes())
+        pb.set_space_bodies(self.space, field, buf)
 
     def drive_step(self, command: np.ndarray, dt: float) -> None:
         """Under the servo drive, the force on every robot body for the next physics step
@@ -269,9 +273,7 @@ class World:
         now = np.frombuffer(buf.float_buf(), dtype=np.float64).reshape(-1, 2)
         force = np.zeros_like(now)
         force[self._rows] = servo(command, now[self._rows], self.mass / dt, self.max_force)
-        out = pb.Buffer()
-        out.set_float_buf(force.tobytes())
-        pb.set_space_bodies(self.space, _FORCE, out)
+        self._write(_FORCE, force)
 
     def _touching(self) -> np.ndarray:
         """Whether each robot body has an arbiter right now, as ``Body.each_arbiter`` says.
