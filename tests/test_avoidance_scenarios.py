@@ -215,3 +215,14 @@ def test_the_robot_next_to_the_min_leaves_the_u_trap_off_the_path():
     r = _forms_with_the_ends_still(s)
     final = np.array([[x["x"], x["y"]] for x in r["robots"]])
     assert obstacles.clearance_ok(final, s, 0.0).all()
+
+
+def test_a_rope_too_short_to_lead_the_robot_next_to_the_min_out_is_anchored_farther_on():
+    # five robots inside a U, the robot ranked 1 among them: on its detour it hangs from
+    # the robot ranked 2, which hangs from the min, and two links from the min do not
+    # reach over an arm. Without a parent farther along the line for the robot ranked 2,
+    # neither ever moved again (seeds 0-3: none formed in 5,000 rounds)
+    s = sc.load("scenarios/obstacle-u-trap-five.yaml")
+    r = _forms_with_the_ends_still(s)
+    final = np.array([[x["x"], x["y"]] for x in r["robots"]])
+    assert obstacles.clearance_ok(final, s, 0.0).all()

@@ -204,6 +204,8 @@ STATE = np.dtype(
         ("aim_y", np.float64),
         # leaving the path (``detour.py``)
         ("pinned", np.int64),
+        ("roped", np.int64),
+        ("rope_child", np.int64),
         ("leaving", np.int64),
         ("detour", np.int64),
         ("rejoin", np.bool_),
@@ -351,6 +353,7 @@ def new_state(sn: int, value: float, params: RobotParams) -> np.ndarray:
     r["troot_v"], r["troot_s"] = v, sn
     r["top_v"], r["top_s"] = v, sn
     r["probe_to"], r["tug_sn"], r["following"], r["going_round"] = NONE, NONE, NONE, NONE
+    r["rope_child"] = NONE
     r["lane_best"] = r["lane_from"] = np.inf
     r["f_side"], r["f_hit"], r["f_best"], r["f_following"] = 1.0, np.inf, np.inf, NONE
     r["size"], r["factor"], r["fold_best"] = 1, 1.0, np.inf

@@ -283,7 +283,19 @@ def _holders(me, wx: float, wy: float, sx: float, sy: float, keep, kept, P) -> N
 @njit(cache=True)
 def _pin(me, L, H, ht, P) -> None:
     """``Detour._pin``: rounds the root's edge held me back while I followed a wall; too
-    many, and I leave the path."""
+    many, and I leave the path; and the rounds my parent's edge held me back while I
+    followed a child of mine."""
+    holds = False
+    for q in range(me.nheld):
+        holds = holds or me.held[q] == me.parent
+    ci = find(H, me.nheard, me.following) if me.following != NONE else -1
+    roped = not me.on_path and ci >= 0 and L[H[ci].at].parent == me.sn and holds
+    if roped and me.following == me.rope_child:
+        me.roped += 1
+    elif roped:
+        me.roped, me.rope_child = 1, me.following
+    else:
+        me.roped, me.rope_child = 0, NONE
     if me.detour > 0:
         me.detour -= 1
     if me.leaving > 0:

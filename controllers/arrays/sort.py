@@ -16,7 +16,7 @@ from numba import njit
 
 from controllers.arrays.pymath import hypot
 from controllers.arrays.shapes import across, wrap
-from controllers.sorting.detour import DETOUR_DONE, DETOUR_ROUNDS
+from controllers.sorting.detour import DETOUR_DONE, DETOUR_ROUNDS, ROPE_AFTER, ROPE_GAIN
 from controllers.sorting.trees import COUNT_DROP, COUNT_SETTLE, STRAY, STRAY_STUCK, STRAY_WORD
 
 NONE = -1
@@ -183,7 +183,7 @@ def restart(me, P, epoch: int) -> None:
         # its orientation
         me.has_kept, me.kept_heading = True, wrap(me.heading - me.theta)
     me.count, me.has_heading = 0, False
-    me.pinned = me.leaving = me.detour = 0
+    me.pinned = me.roped = me.leaving = me.detour = 0
     me.sight, me.sight_wait = P.line_of_sight, 0
     me.seq = me.fresh_seq = 0
     me.stale = False
@@ -576,16 +576,23 @@ def reattach(me, L, H, ht, S, P, mep: int) -> int:
         return NONE
     jp = seen_at(me, S, me.parent)
     tied = P.shaped and not me.on_path and jp >= 0 and across(me, P, S[jp].x, S[jp].y)
+    # a rope too short to get my child round a wall: a parent nearer the child
+    jc = seen_at(me, S, me.rope_child) if me.roped >= ROPE_AFTER else -1
+    roped = jc >= 0 and jp >= 0 and not tied
     tugged = False
     if anchored_max and not (leaving or tied):
         i = find(H, me.nheard, me.parent)
         tugged = i >= 0 and is_tugger(me, L, H, ht, i)
-    if not (leaving or tied or tugged):
+    if not (leaving or tied or tugged or roped):
         return NONE
-    if me.has_children or me.round - me.accepted_at <= P.jump_lock:
+    if me.round - me.accepted_at <= P.jump_lock:
         return NONE
-    if names_me(me, L, H):
+    if not roped and (me.has_children or names_me(me, L, H)):
         return NONE
+    cx, cy, short = 0.0, 0.0, 0.0
+    if roped:
+        cx, cy = S[jc].x, S[jc].y
+        short = hypot(S[jp].x - cx, S[jp].y - cy) - ROPE_GAIN
     best_d, best_sn = np.inf, NONE
     for i in range(me.nheard):
         m = L[H[i].at]
@@ -597,10 +604,14 @@ def reattach(me, L, H, ht, S, P, mep: int) -> int:
             continue
         if not in_reach(me, L, H, S, P, m.sn, True, False):
             continue
+        if roped and not m.on_path:
+            continue
         j = seen_at(me, S, m.sn)
         if tied and across(me, P, S[j].x, S[j].y):
             continue
-        d = hypot(S[j].x, S[j].y)
+        d = hypot(S[j].x - cx, S[j].y - cy) if roped else hypot(S[j].x, S[j].y)
+        if roped and d >= short:
+            continue
         if best_sn == NONE or d < best_d:
             best_d, best_sn = d, m.sn
     return best_sn

@@ -118,6 +118,8 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self._keep_ids: tuple[int, ...] = ()
         # a robot the min holds back from behind a wall leaves the path (detour.py)
         self._pinned = 0  # rounds in a row the min's edge cut my step beside a wall
+        self._roped = 0  # rounds in a row my parent's edge held me back as I followed a child
+        self._rope_child = NONE  # that child
         self.leaving = 0  # rounds left asking my children to take my parent (0: not)
         self.detour = 0  # rounds left on my own way round, hanging from a new parent
         self._go_round: int | None = None  # the round I joined a tree that goes

@@ -8,6 +8,14 @@ paper's deletion, asked for rather than found), and once it is a leaf it hangs f
 nearest other robot, which can follow it, goes its own way round to its slot, and jumps
 back on the path there. A leaf's new parent cannot be below it, so no cycle can close.
 
+Its new parent may be held by its own edge in turn, a rope too short to follow the leaf
+round the wall: the robot ranked 2, hanging from the min, with the robot ranked 1 inside
+a U. A branch robot that its parent's edge holds back for ``ROPE_AFTER`` rounds while it
+follows a child of its own takes the path robot in reach nearest that child as parent,
+if it is ``ROPE_GAIN`` nearer the child than my parent (``operations._reattach``): the
+rope is anchored farther along the line. Only a path robot, which cannot be below me, so
+no cycle can close either; and each new parent is nearer the child, so it cannot go back.
+
 On a ring or a square the path can also hang across the shape like a rope: a robot that
 was outside the shape when robots inside it became its path neighbours, and the shape
 closed between them. Its edges are at full length, its way to its slot is round the
@@ -25,6 +33,9 @@ import math
 from controllers.messages import NONE
 from controllers.shapes import closed
 
+ROPE_AFTER = 10  # rounds my parent's edge holds me back as I follow a child, before I
+# take a parent nearer the child (``operations._reattach``)
+ROPE_GAIN = 2.0  # how much nearer the child the new parent must be
 LEAVE_AFTER = 30  # rounds the min's edge holds me back beside a wall before I leave
 LEAVE_ROUNDS = 200  # rounds my children have to take my parent before I give up
 DETOUR_ROUNDS = 2000  # longest way round on my own
@@ -37,7 +48,20 @@ class Detour:
 
     def _pin(self, walled: bool) -> None:
         """After my step: count the rounds the root's edge held me back while I followed
-        a wall, and start leaving the path when they are too many."""
+        a wall, and start leaving the path when they are too many. And count the rounds my
+        parent's edge held me back while I followed a child of mine: the rope from the path
+        to that child is too short, and ``_reattach`` lengthens it."""
+        child = self.heard.get(self.following) if self.following != NONE else None
+        roped = (
+            not self.on_path
+            and child is not None
+            and child[0].parent == self.sn
+            and self.parent in self.held_by
+        )
+        if roped and self.following == self._rope_child:
+            self._roped += 1
+        else:
+            self._roped, self._rope_child = (1, self.following) if roped else (0, NONE)
         if self.detour > 0:
             self.detour -= 1
         if self.leaving > 0:

@@ -22,7 +22,7 @@ from controllers.messages import (
     Message,
 )
 from controllers.readings import Readings, Vec
-from controllers.sorting.detour import DETOUR_ROUNDS
+from controllers.sorting.detour import DETOUR_ROUNDS, ROPE_AFTER, ROPE_GAIN
 
 
 @dataclass(slots=True)
@@ -360,6 +360,8 @@ class Operations:
         as parent and I accepted no request lately (a child's message may be on its way).
         A robot leaving the path (``detour.py``) re-attaches the same way once its
         children have taken its parent, to anyone but an end or another leaving robot.
+        A branch robot whose parent's edge holds it back as it follows a child (a rope too
+        short, ``detour.py``) re-attaches with its children, to a path robot only.
         """
         leaving = self.leaving > 0
         # on a shape the max is not anchored: it follows its parent like any path robot,
@@ -371,12 +373,22 @@ class Operations:
         # it takes a robot on its own side instead, and goes along the shape from there
         pp = rd.neighbours.get(self.parent)
         across = self.shaped and not self.on_path and pp is not None and self._across(pp)
-        if not (leaving or across or (anchored_max and self.parent in self._tuggers)):
+        # a branch robot held back by its parent's edge while it follows a child of its own
+        # (a rope too short to get the child round a wall): it takes the path robot in reach
+        # nearest that child, if that is ``ROPE_GAIN`` nearer it than my parent. Robots
+        # below me cannot be on the path, so no cycle can close
+        child = rd.neighbours.get(self._rope_child) if self._roped >= ROPE_AFTER else None
+        roped = child is not None and pp is not None and not across
+        if not (leaving or across or roped or (anchored_max and self.parent in self._tuggers)):
             return None
-        if self.children or self.round - self._accepted_at <= self.opts.jump_lock:
+        if self.round - self._accepted_at <= self.opts.jump_lock:
             return None
-        if any(m.parent == self.sn for m, _ in self.heard.values()):
+        if not roped and (
+            self.children or any(m.parent == self.sn for m, _ in self.heard.values())
+        ):
             return None
+        if roped:
+            short = math.hypot(pp[0] - child[0], pp[1] - child[1]) - ROPE_GAIN
         best: tuple[float, int] | None = None
         for sn, m in msgs.items():
             if (
@@ -388,9 +400,13 @@ class Operations:
                 or (leaving and (m.key == m.gmax or m.leaving))  # the max holds still
                 or not self._in_reach(sn, rd)
                 or (across and self._across(rd.neighbours[sn]))
+                or (roped and not m.on_path)
             ):
                 continue
-            d = math.hypot(*rd.neighbours[sn])
+            x, y = rd.neighbours[sn]
+            d = math.hypot(x - child[0], y - child[1]) if roped else math.hypot(x, y)
+            if roped and d >= short:
+                continue
             if best is None or d < best[0]:
                 best = (d, sn)
         return best[1] if best is not None else None

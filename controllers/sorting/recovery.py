@@ -30,7 +30,7 @@ class Recovery:
         self.on_path, self.fparent = False, NONE
         self.request = self.accepted = None
         self.approach = NONE
-        self._pinned = self.leaving = self.detour = 0
+        self._pinned = self._roped = self.leaving = self.detour = 0
         self._sight, self._sight_wait = self.opts.line_of_sight, 0
         self.seq = self._fresh_seq = 0
         self.stale = False
