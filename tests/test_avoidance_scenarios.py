@@ -217,6 +217,17 @@ def test_the_robot_next_to_the_min_leaves_the_u_trap_off_the_path():
     assert obstacles.clearance_ok(final, s, 0.0).all()
 
 
+def test_the_robot_on_the_u_floor_behind_a_taut_neighbour_leaves_the_path_too():
+    # obstacle-u-trap seed 10: the robot ranked 2 inside on the U's floor, its path parent
+    # (ranked 1) outside, held at full length by the min. Neither could follow the other
+    # round the arm, and the run stayed so for 5,000 rounds; now the robot ranked 2 leaves
+    # the path as the one next to the min does
+    s = sc.load("scenarios/obstacle-u-trap.yaml").with_overrides(seed=10)
+    r = _forms_with_the_ends_still(s)
+    final = np.array([[x["x"], x["y"]] for x in r["robots"]])
+    assert obstacles.clearance_ok(final, s, 0.0).all()
+
+
 def test_a_rope_too_short_to_lead_the_robot_next_to_the_min_out_is_anchored_farther_on():
     # five robots inside a U, the robot ranked 1 among them: on its detour it hangs from
     # the robot ranked 2, which hangs from the min, and two links from the min do not

@@ -2,6 +2,7 @@
 min's edge while it follows a wall, leaves the path (its child takes the min), hangs as
 a leaf from another robot, goes its own way to its slot, and is back on the path there."""
 
+import dataclasses
 import math
 
 from harness import HandSwarm
@@ -68,6 +69,33 @@ def test_a_robot_without_a_wall_or_held_by_another_does_not_leave():
         sw.step()
         sw.outbox[1] = sw.ctrl[1].moved((0.0, 0.0), (2,), True)  # held by its child
     assert not sw.outbox[1].leaving
+
+
+def _pinned_behind(sw: HandSwarm, rounds: int, parent_held: bool) -> None:
+    """Robot 2 stands still beside a wall, its step cut by its parent's edge (robot 1's),
+    while robot 1 says its own parent's edge (the min's) holds it back, or not."""
+    for _ in range(rounds):
+        # what robot 1 says, as robot 2 hears it this round
+        sw.outbox[1] = dataclasses.replace(sw.outbox[1], tug=(0,) if parent_held else ())
+        sw.step()
+        sw.outbox[2] = sw.ctrl[2].moved((0.0, 0.0), (1,), True)
+
+
+def test_a_parent_held_back_by_its_own_parent_makes_me_leave_the_path_too():
+    # robot 1 cannot follow robot 2: the min's edge holds it back. The rope is as short
+    # as if robot 2 hung from the min itself
+    sw = _swarm()
+    assert sw.ctrl[2].on_path and sw.ctrl[2]._goal_est is not None
+    _pinned_behind(sw, LEAVE_AFTER - 1, parent_held=True)
+    assert not sw.outbox[2].leaving  # not yet
+    _pinned_behind(sw, 1, parent_held=True)
+    assert sw.outbox[2].leaving and not sw.outbox[1].leaving
+
+
+def test_a_parent_free_to_follow_me_keeps_me_on_the_path():
+    sw = _swarm()
+    _pinned_behind(sw, 2 * LEAVE_AFTER, parent_held=False)
+    assert not sw.outbox[2].leaving
 
 
 def test_on_its_detour_a_robot_goes_to_its_slot_and_is_back_on_the_path_there():

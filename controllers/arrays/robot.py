@@ -23,6 +23,7 @@ from controllers.arrays.records import TUG
 from controllers.arrays.shapes import closed
 from controllers.arrays.sort import (
     NONE,
+    _names,
     elect,
     feedback,
     find,
@@ -282,8 +283,9 @@ def _holders(me, wx: float, wy: float, sx: float, sy: float, keep, kept, P) -> N
 
 @njit(cache=True)
 def _pin(me, L, H, ht, P) -> None:
-    """``Detour._pin``: rounds the root's edge held me back while I followed a wall; too
-    many, and I leave the path; and the rounds my parent's edge held me back while I
+    """``Detour._pin``: rounds the edge of a parent that cannot follow me (the root, or one
+    held back by its own parent) held me back while I followed a wall; too many, and I
+    leave the path; and the rounds my parent's edge held me back while I
     followed a child of mine."""
     holds = False
     for q in range(me.nheld):
@@ -308,7 +310,10 @@ def _pin(me, L, H, ht, P) -> None:
     holds = False
     for q in range(me.nheld):
         holds = holds or me.held[q] == me.parent
-    pinned = me.f_active and me.on_path and pi >= 0 and L[H[pi].at].parent == NONE and holds
+    pinned = False
+    if me.f_active and me.on_path and pi >= 0 and holds:
+        pm = L[H[pi].at]
+        pinned = pm.parent == NONE or _names(pm.tug, pm.ntug, pm.parent)
     me.pinned = me.pinned + 1 if pinned else 0
     if me.pinned >= LEAVE_AFTER and me.detour == 0 and me.has_est:
         me.leaving, me.pinned, me.rejoin = LEAVE_ROUNDS, 0, False

@@ -7,6 +7,9 @@ inside). Instead it leaves the path: it asks its children to take its parent (th
 paper's deletion, asked for rather than found), and once it is a leaf it hangs from the
 nearest other robot, which can follow it, goes its own way round to its slot, and jumps
 back on the path there. A leaf's new parent cannot be below it, so no cycle can close.
+The same holds one hop on: a robot whose parent is held back by its own parent's edge
+(the parent's ``tug`` names its parent) cannot be followed either, so it leaves the path
+too (the robot ranked 2 on a U's floor, with the robot ranked 1 outside, taut to the min).
 
 Its new parent may be held by its own edge in turn, a rope too short to follow the leaf
 round the wall: the robot ranked 2, hanging from the min, with the robot ranked 1 inside
@@ -36,7 +39,7 @@ from controllers.shapes import closed
 ROPE_AFTER = 10  # rounds my parent's edge holds me back as I follow a child, before I
 # take a parent nearer the child (``operations._reattach``)
 ROPE_GAIN = 2.0  # how much nearer the child the new parent must be
-LEAVE_AFTER = 30  # rounds the min's edge holds me back beside a wall before I leave
+LEAVE_AFTER = 30  # rounds a pinned parent's edge holds me back beside a wall before I leave
 LEAVE_ROUNDS = 200  # rounds my children have to take my parent before I give up
 DETOUR_ROUNDS = 2000  # longest way round on my own
 DETOUR_DONE = 3.0  # this near my slot, I jump back on the path
@@ -47,8 +50,9 @@ class Detour:
     """Mixed into ``SortingController`` (``controller.py``), whose state it reads and writes."""
 
     def _pin(self, walled: bool) -> None:
-        """After my step: count the rounds the root's edge held me back while I followed
-        a wall, and start leaving the path when they are too many. And count the rounds my
+        """After my step: count the rounds my parent's edge held me back while I followed
+        a wall, my parent the root or held back by its own parent, and start leaving the
+        path when they are too many. And count the rounds my
         parent's edge held me back while I followed a child of mine: the rope from the path
         to that child is too short, and ``_reattach`` lengthens it."""
         child = self.heard.get(self.following) if self.following != NONE else None
@@ -75,7 +79,7 @@ class Detour:
             walled
             and self.on_path
             and pm is not None
-            and pm.parent == NONE
+            and (pm.parent == NONE or pm.parent in pm.tug)
             and self.parent in self.held_by
         )
         self._pinned = self._pinned + 1 if pinned else 0
