@@ -195,15 +195,20 @@ def _forms_with_the_ends_still(s: sc.Scenario) -> dict:
     return r
 
 
+def _forms_clear_of_the_walls(s: sc.Scenario) -> None:
+    """``_forms_with_the_ends_still``, and every robot ends clear of the obstacles."""
+    r = _forms_with_the_ends_still(s)
+    final = np.array([[x["x"], x["y"]] for x in r["robots"]])
+    assert obstacles.clearance_ok(final, s, 0.0).all()
+
+
 def test_the_robot_in_the_papers_u_trap_climbs_out_and_takes_its_place():
     # the paper's Fig. 14: one robot inside a U that opens away from the line. Its two
     # path neighbours below the U must go round the U's floor and up an arm for it to
     # climb out: they followed its tug straight at it, into the floor, and it stayed
     # inside for good
     s = sc.load("scenarios/obstacle-u-trap-one.yaml")
-    r = _forms_with_the_ends_still(s)
-    final = np.array([[x["x"], x["y"]] for x in r["robots"]])
-    assert obstacles.clearance_ok(final, s, 0.0).all()
+    _forms_clear_of_the_walls(s)
 
 
 def test_the_robot_next_to_the_min_leaves_the_u_trap_off_the_path():
@@ -212,9 +217,7 @@ def test_the_robot_next_to_the_min_leaves_the_u_trap_off_the_path():
     # robots can lead it out (it stayed inside for good). It leaves the path, goes round
     # hanging from another robot, and rejoins beside the min
     s = sc.load("scenarios/obstacle-u-trap-next-to-min.yaml")
-    r = _forms_with_the_ends_still(s)
-    final = np.array([[x["x"], x["y"]] for x in r["robots"]])
-    assert obstacles.clearance_ok(final, s, 0.0).all()
+    _forms_clear_of_the_walls(s)
 
 
 def test_the_robot_on_the_u_floor_behind_a_taut_neighbour_leaves_the_path_too():
@@ -223,9 +226,7 @@ def test_the_robot_on_the_u_floor_behind_a_taut_neighbour_leaves_the_path_too():
     # round the arm, and the run stayed so for 5,000 rounds; now the robot ranked 2 leaves
     # the path as the one next to the min does
     s = sc.load("scenarios/obstacle-u-trap.yaml").with_overrides(seed=10)
-    r = _forms_with_the_ends_still(s)
-    final = np.array([[x["x"], x["y"]] for x in r["robots"]])
-    assert obstacles.clearance_ok(final, s, 0.0).all()
+    _forms_clear_of_the_walls(s)
 
 
 def test_a_rope_too_short_to_lead_the_robot_next_to_the_min_out_is_anchored_farther_on():
@@ -234,6 +235,4 @@ def test_a_rope_too_short_to_lead_the_robot_next_to_the_min_out_is_anchored_fart
     # reach over an arm. Without a parent farther along the line for the robot ranked 2,
     # neither ever moved again (seeds 0-3: none formed in 5,000 rounds)
     s = sc.load("scenarios/obstacle-u-trap-five.yaml")
-    r = _forms_with_the_ends_still(s)
-    final = np.array([[x["x"], x["y"]] for x in r["robots"]])
-    assert obstacles.clearance_ok(final, s, 0.0).all()
+    _forms_clear_of_the_walls(s)

@@ -285,8 +285,8 @@ def _holders(me, wx: float, wy: float, sx: float, sy: float, keep, kept, P) -> N
 def _pin(me, L, H, ht, P) -> None:
     """``Detour._pin``: rounds the edge of a parent that cannot follow me (the root, or one
     held back by its own parent) held me back while I followed a wall; too many, and I
-    leave the path; and the rounds my parent's edge held me back while I
-    followed a child of mine."""
+    leave the path; and the rounds my parent's edge held me back while I followed a child
+    of mine."""
     holds = False
     for q in range(me.nheld):
         holds = holds or me.held[q] == me.parent
@@ -307,9 +307,6 @@ def _pin(me, L, H, ht, P) -> None:
         me.leaving, me.fold_wait, me.rejoin = LEAVE_ROUNDS, 0, True
         return
     pi = fresh(me, L, H, ht, P, me.parent)
-    holds = False
-    for q in range(me.nheld):
-        holds = holds or me.held[q] == me.parent
     pinned = False
     if me.f_active and me.on_path and pi >= 0 and holds:
         pm = L[H[pi].at]

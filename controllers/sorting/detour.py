@@ -52,9 +52,9 @@ class Detour:
     def _pin(self, walled: bool) -> None:
         """After my step: count the rounds my parent's edge held me back while I followed
         a wall, my parent the root or held back by its own parent, and start leaving the
-        path when they are too many. And count the rounds my
-        parent's edge held me back while I followed a child of mine: the rope from the path
-        to that child is too short, and ``_reattach`` lengthens it."""
+        path when they are too many. And count the rounds my parent's edge held me back
+        while I followed a child of mine: the rope from the path to that child is too
+        short, and ``_reattach`` lengthens it."""
         child = self.heard.get(self.following) if self.following != NONE else None
         roped = (
             not self.on_path
