@@ -236,3 +236,28 @@ def test_a_rope_too_short_to_lead_the_robot_next_to_the_min_out_is_anchored_fart
     # neither ever moved again (seeds 0-3: none formed in 5,000 rounds)
     s = sc.load("scenarios/obstacle-u-trap-five.yaml")
     _forms_clear_of_the_walls(s)
+
+
+def test_a_path_robot_shut_in_a_u_by_a_random_layout_leaves_the_path():
+    # seed 5: the robot ranked 24 ends up on the path inside the U, its two path
+    # neighbours outside below the floor, each held on the line by its other neighbour,
+    # so neither could follow it round an arm (5,000 rounds). Beside the wall, held back
+    # and no nearer its slot for FOLD_AFTER rounds, it now leaves the path
+    s = sc.load("scenarios/obstacle-u-random.yaml").with_overrides(seed=5)
+    _forms_clear_of_the_walls(s)
+
+
+def test_a_robot_that_approaches_a_partner_behind_a_wall_goes_round_the_wall():
+    # a U that opens to the left, 45 random robots (seed 5): the robot ranked 38, inside,
+    # walked toward a path robot beyond the U's back wall. Its aim was one step, a
+    # disc's length, at which the boundary follower counts it as there: it stood at the
+    # wall for 4,500 rounds. Now it aims the whole way when a wall is in between
+    doc = {
+        "robots": {"count": 45},
+        "obstacles": [
+            {"polygon": [[55.65, 38.81], [55.65, 62.94], [51.65, 62.94], [51.65, 38.81]]},
+            {"polygon": [[51.65, 38.81], [51.65, 42.81], [33.91, 42.81], [33.91, 38.81]]},
+            {"polygon": [[51.65, 58.94], [51.65, 62.94], [33.91, 62.94], [33.91, 58.94]]},
+        ],
+    }
+    _forms_clear_of_the_walls(sc.from_dict(doc, source="u-left.yaml").with_overrides(seed=5))

@@ -1,6 +1,7 @@
 """The detour off the path, driven by hand: the robot next to the min, held back by the
 min's edge while it follows a wall, leaves the path (its child takes the min), hangs as
-a leaf from another robot, goes its own way to its slot, and is back on the path there."""
+a leaf from another robot, goes its own way to its slot, and is back on the path there;
+and so does a path robot shut in behind a wall, once it gets no nearer its slot."""
 
 import dataclasses
 import math
@@ -8,7 +9,7 @@ import math
 from harness import HandSwarm
 
 from controllers.params import RobotParams
-from controllers.sorting.detour import DETOUR_DONE, LEAVE_AFTER
+from controllers.sorting.detour import DETOUR_DONE, FOLD_AFTER, LEAVE_AFTER
 
 SLOTS = RobotParams.of(rule="slots")
 
@@ -24,9 +25,9 @@ def _is_tree(parents: dict[int, int], root: int) -> bool:
     return True
 
 
-def _swarm() -> HandSwarm:
+def _swarm(x2: float = 20.0) -> HandSwarm:
     # path 0 (min) <- 1 <- 2 <- 3 (max) along y = 0; robot 1 is 8 off its slot at (10, 0)
-    robots = {0: (0.0, (0.0, 0.0)), 1: (1.0, (10.0, 8.0)), 2: (2.0, (20.0, 0.0))}
+    robots = {0: (0.0, (0.0, 0.0)), 1: (1.0, (10.0, 8.0)), 2: (2.0, (x2, 0.0))}
     robots[3] = (3.0, (30.0, 0.0))
     sw = HandSwarm(robots, {0: -1, 1: 0, 2: 1, 3: 2}, SLOTS)
     for _ in range(40):  # frames, ranks and both ends travel along the path
@@ -59,16 +60,33 @@ def test_the_min_holding_me_back_beside_a_wall_makes_me_leave_the_path():
     assert sw.ctrl[1].detour > 0 and not sw.ctrl[1].on_path
 
 
-def test_a_robot_without_a_wall_or_held_by_another_does_not_leave():
+def _held(sw: HandSwarm, by: int, walled: bool, rounds: int) -> bool:
+    """Robot 1 stands still, its step cut by robot ``by``'s edge; whether it left."""
+    for _ in range(rounds):
+        sw.step()
+        sw.outbox[1] = sw.ctrl[1].moved((0.0, 0.0), (by,), walled)
+        if sw.ctrl[1].leaving or not sw.ctrl[1].on_path:
+            return True
+    return False
+
+
+def test_a_robot_without_a_wall_does_not_leave():
+    assert not _held(_swarm(), 0, False, 2 * FOLD_AFTER)
+
+
+def test_held_by_its_child_beside_a_wall_i_leave_only_once_i_get_no_nearer_my_slot():
+    # my child can follow me, so the min's rule does not apply; but FOLD_AFTER rounds no
+    # nearer my slot, beside a wall, I am shut in: I leave, and my child takes the min
     sw = _swarm()
-    for _ in range(2 * LEAVE_AFTER):
-        sw.step()
-        sw.outbox[1] = sw.ctrl[1].moved((0.0, 0.0), (0,), False)  # no wall
-    assert not sw.outbox[1].leaving
-    for _ in range(2 * LEAVE_AFTER):
-        sw.step()
-        sw.outbox[1] = sw.ctrl[1].moved((0.0, 0.0), (2,), True)  # held by its child
-    assert not sw.outbox[1].leaving
+    assert not _held(sw, 2, True, FOLD_AFTER)  # its first round only sets the mark
+    assert _held(sw, 2, True, 1)
+    assert sw.outbox[1].leaving
+
+
+def test_shut_in_i_stay_when_my_child_could_not_take_my_parent():
+    # robots 0 and 2 are farther apart than a tree edge: my leaving would break the path
+    sw = _swarm(x2=25.0)
+    assert not _held(sw, 2, True, 2 * FOLD_AFTER)
 
 
 def _pinned_behind(sw: HandSwarm, rounds: int, parent_held: bool) -> None:

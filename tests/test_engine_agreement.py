@@ -120,8 +120,8 @@ def test_slots_rule_agrees_for_200_rounds(n, seed):
         # walls: the boundary follower, tugs round a wall, and the min's neighbour that
         # leaves the path to get round the U (detour.py)
         ("scenarios/obstacle-u-trap-next-to-min.yaml", 600),
-        # the rope anchored farther along (detour.py): the robot ranked 2 takes a parent
-        # farther along the line at round 952
+        # robots shut in behind a wall that leave the path (the first at round 124), and
+        # the rope anchored farther along (round 300; detour.py)
         ("scenarios/obstacle-u-trap-five.yaml", 1000),
         ("scenarios/corridor-50-narrow.yaml", 400),  # lanes beside a crowded line
     ],

@@ -306,6 +306,9 @@ def _pin(me, L, H, ht, P) -> None:
     if P.shaped and closed(P.shape) and slots.fold_stuck(me, P):
         me.leaving, me.fold_wait, me.rejoin = LEAVE_ROUNDS, 0, True
         return
+    if not P.shaped and slots.fold_stuck(me, P) and me.f_active:  # shut in behind a wall
+        me.leaving, me.fold_wait, me.rejoin = LEAVE_ROUNDS, 0, False
+        return
     pi = fresh(me, L, H, ht, P, me.parent)
     pinned = False
     if me.f_active and me.on_path and pi >= 0 and holds:

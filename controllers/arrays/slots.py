@@ -552,7 +552,10 @@ def _own_goal(me, L, H, ht, S, P, mep: int, px: float, py: float, lanes: bool, w
     """``_own_goal``: (found, x, y)."""
     if me.detour > 0 and me.has_est:
         return True, me.est_x, me.est_y
-    if me.approach != NONE and seen_at(me, S, me.approach) >= 0:
+    ja = seen_at(me, S, me.approach) if me.approach != NONE else -1
+    if ja >= 0:
+        if behind_wall(S[ja].x, S[ja].y, walls, P.sense_range):
+            return True, S[ja].x, S[ja].y  # the whole way, for the boundary follower
         gx, gy = toward(me, S, P, me.approach)
         return True, gx, gy
     if me.on_path:
@@ -585,7 +588,7 @@ def motion(me, L, H, ht, S, P, mep: int, walls):
         keep[q, 0], keep[q, 1] = S[j].x, S[j].y
         keep[q, 2] = (me.round - S[j].t) * P.speed + give(me, L, H, ht, ids[q])
     kept = ids[:n].copy()
-    if P.shaped and me.on_path:
+    if me.on_path:
         ja, jb = seen_at(me, S, me.parent), seen_at(me, S, me.fparent)
         me.folded = (
             ja >= 0 and jb >= 0 and hypot(S[ja].x - S[jb].x, S[ja].y - S[jb].y) <= P.safe_link
@@ -658,7 +661,8 @@ def tug_stalled(me, P, sx: float, sy: float) -> None:
 
 @njit(cache=True)
 def fold_stuck(me, P) -> bool:
-    """``_fold_stuck``: I am the fold of a path hung across the shape."""
+    """``_fold_stuck``: I am the fold of a path hung across the shape, or shut in behind
+    a wall on the line."""
     top = me.key_v == me.gmax_v and me.sn == me.gmax_s
     if not me.on_path or me.detour > 0 or not me.has_est or top:
         me.fold_best, me.fold_wait = math.inf, 0

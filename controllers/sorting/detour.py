@@ -19,6 +19,12 @@ if it is ``ROPE_GAIN`` nearer the child than my parent (``operations._reattach``
 rope is anchored farther along the line. Only a path robot, which cannot be below me, so
 no cycle can close either; and each new parent is nearer the child, so it cannot go back.
 
+Any path robot, not only one next to the min, can be shut in behind a wall: in a U that
+a random layout put it in, its path neighbours outside, held on the line by theirs. So on
+the line a path robot also leaves when it has followed a wall, held back by a tree edge,
+and got no nearer its slot for ``FOLD_AFTER`` rounds, with its two path neighbours within
+reach of each other (so its child can take its parent): the rule of the fold below.
+
 On a ring or a square the path can also hang across the shape like a rope: a robot that
 was outside the shape when robots inside it became its path neighbours, and the shape
 closed between them. Its edges are at full length, its way to its slot is round the
@@ -43,7 +49,8 @@ LEAVE_AFTER = 30  # rounds a pinned parent's edge holds me back beside a wall be
 LEAVE_ROUNDS = 200  # rounds my children have to take my parent before I give up
 DETOUR_ROUNDS = 2000  # longest way round on my own
 DETOUR_DONE = 3.0  # this near my slot, I jump back on the path
-FOLD_AFTER = 60  # rounds a path robot on a shape, held by a tree edge, gets no nearer its slot
+FOLD_AFTER = 60  # rounds a path robot held by a tree edge gets no nearer its slot (a fold on
+# a shape; on the line, beside a wall)
 
 
 class Detour:
@@ -74,6 +81,9 @@ class Detour:
         if self.shaped and closed(self.opts.shape) and self._fold_stuck():
             self.leaving, self._fold_wait, self.rejoin = LEAVE_ROUNDS, 0, True
             return
+        if not self.shaped and self._fold_stuck() and walled:  # shut in behind a wall
+            self.leaving, self._fold_wait, self.rejoin = LEAVE_ROUNDS, 0, False
+            return
         pm = self._fresh(self.parent) if self.parent != NONE else None
         pinned = (
             walled
@@ -87,9 +97,10 @@ class Detour:
             self.leaving, self._pinned, self.rejoin = LEAVE_ROUNDS, 0, False
 
     def _fold_stuck(self) -> bool:
-        """Whether I am the fold of a path that hangs across the shape (module docstring):
-        on the path, far from my slot, for ``FOLD_AFTER`` rounds no nearer to it, and held
-        back by a tree edge now, with my two path neighbours within reach of each other."""
+        """Whether I am the fold of a path that hangs across the shape, or on the line is
+        shut in behind a wall (module docstring): on the path, far from my slot, for
+        ``FOLD_AFTER`` rounds no nearer to it, and held back by a tree edge now, with my
+        two path neighbours within reach of each other."""
         est = self._goal_est
         if not self.on_path or self.detour > 0 or est is None or self.key == self.gmax:
             self._fold_best, self._fold_wait = math.inf, 0

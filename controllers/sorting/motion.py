@@ -38,7 +38,7 @@ class Motion:
         ids = tuple(sn for sn in tree if sn in nb)
         self._keep_ids = kept = ids + self._cut_off(nb, tree) if self.slots else ids
         keep = tuple((*nb[sn], self.age(sn) * speed + self._give(sn)) for sn in kept)
-        if self.shaped and self.on_path:
+        if self.on_path:
             a, b = nb.get(self.parent), nb.get(self.fparent)
             self._folded = (
                 a is not None
@@ -179,6 +179,10 @@ class Motion:
             return self._goal_est  # off the path, on my own way round to my slot
         target = self.approach
         if target != NONE and target in nb:
+            if _behind_wall(nb[target], rd, self.hw.sense_range):
+                # the whole way, not a step: a step's length is a disc's, at which the
+                # boundary follower counts me as there and never takes me round the wall
+                return nb[target]
             return self._toward(target, rd)
         if self.on_path:
             goal = self._slot_goal() if self.slots else None
