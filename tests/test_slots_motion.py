@@ -1,6 +1,7 @@
 """The slots rule's motion aids, each driven by hand: the tug (who follows whom, for how
 long, and the room left on the edge), the hold after go, creeping straight into a tight
-place, keeping cut-off neighbours in range, and which way a wall is followed."""
+place, keeping cut-off neighbours in range, which way a wall is followed, and where an
+approach aims."""
 
 import dataclasses
 import math
@@ -131,6 +132,20 @@ def _walled_toward_max(sw):
         return Readings(rd.neighbours, rd.discs, wall) if sn == 1 else rd
 
     return walled
+
+
+def test_an_approach_aims_a_step_in_the_open_and_the_whole_way_behind_a_wall():
+    # a step is a disc's length, at which the boundary follower counts me as there: an
+    # approach inside a U stood at its wall for good. Behind a wall the aim is the partner
+    sw = _path_of_three()
+    c = sw.ctrl[1]
+    c.approach = 2
+    open_rd, walled_rd = sw.readings(1), _walled_toward_max(sw)(1)
+    pp = open_rd.neighbours[0]
+    step = c._own_goal(open_rd, pp, lanes=False)
+    assert math.hypot(*step) == pytest.approx(sw.params.hardware.speed)
+    assert _cos(step, open_rd.neighbours[2]) > 0.999
+    assert c._own_goal(walled_rd, pp, lanes=False) == open_rd.neighbours[2]
 
 
 def test_the_ends_hold_still_even_when_tugged():
