@@ -251,7 +251,7 @@ def test_a_robot_that_approaches_a_partner_behind_a_wall_goes_round_the_wall():
     # a U that opens to the left, 45 random robots (seed 5): the robot ranked 38, inside,
     # walked toward a path robot beyond the U's back wall. Its aim was one step, a
     # disc's length, at which the boundary follower counts it as there: it stood at the
-    # wall for 4,500 rounds. Now it aims the whole way when a wall is in between
+    # wall from round 300 or before to 5,000. Now it aims the whole way past a wall
     doc = {
         "robots": {"count": 45},
         "obstacles": [
