@@ -36,18 +36,21 @@ def _swarm(x2: float = 20.0) -> HandSwarm:
     return sw
 
 
-def _pinned(sw: HandSwarm, rounds: int) -> None:
-    """Robot 1 stands still, its step cut by the min's edge, beside a wall."""
+def _held(sw: HandSwarm, by: int, walled: bool, rounds: int) -> bool:
+    """Robot 1 stands still, its step cut by robot ``by``'s edge; whether it left."""
     for _ in range(rounds):
         sw.step()
-        sw.outbox[1] = sw.ctrl[1].moved((0.0, 0.0), (0,), True)
+        sw.outbox[1] = sw.ctrl[1].moved((0.0, 0.0), (by,), walled)
+        if sw.ctrl[1].leaving or not sw.ctrl[1].on_path:
+            return True
+    return False
 
 
 def test_the_min_holding_me_back_beside_a_wall_makes_me_leave_the_path():
     sw = _swarm()
-    _pinned(sw, LEAVE_AFTER - 1)
+    _held(sw, 0, True, LEAVE_AFTER - 1)  # the min's edge, beside a wall
     assert not sw.outbox[1].leaving  # not yet
-    _pinned(sw, 1)
+    _held(sw, 0, True, 1)
     assert sw.outbox[1].leaving
     # its child takes the min (the paper's deletion), then it hangs from robot 2, the
     # nearest that is neither an end nor leaving; the parents stay one tree throughout
@@ -58,16 +61,6 @@ def test_the_min_holding_me_back_beside_a_wall_makes_me_leave_the_path():
             break
     assert sw.ctrl[2].parent == 0 and sw.ctrl[1].parent == 2
     assert sw.ctrl[1].detour > 0 and not sw.ctrl[1].on_path
-
-
-def _held(sw: HandSwarm, by: int, walled: bool, rounds: int) -> bool:
-    """Robot 1 stands still, its step cut by robot ``by``'s edge; whether it left."""
-    for _ in range(rounds):
-        sw.step()
-        sw.outbox[1] = sw.ctrl[1].moved((0.0, 0.0), (by,), walled)
-        if sw.ctrl[1].leaving or not sw.ctrl[1].on_path:
-            return True
-    return False
 
 
 def test_a_robot_without_a_wall_does_not_leave():
@@ -118,7 +111,7 @@ def test_a_parent_free_to_follow_me_keeps_me_on_the_path():
 
 def test_on_its_detour_a_robot_goes_to_its_slot_and_is_back_on_the_path_there():
     sw = _swarm()
-    _pinned(sw, LEAVE_AFTER)
+    _held(sw, 0, True, LEAVE_AFTER)
     for _ in range(40):
         sw.step()
         if sw.ctrl[1].parent == 2:
