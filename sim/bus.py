@@ -182,9 +182,12 @@ class RecordBus(Bus):
         slot = self._round % self.slots
         if self._sent[slot] < 0 or self.width == 0:
             return
-        if len(self.log) - self._base - self.archived < self.width:
-            self._grow(max(2 * (len(self.log) - self._base), self.archived + self.width))
         lo = slot * self.width
+        moving = _referenced(refs, start, count, lo, lo + self.width)
+        if len(self.log) - self._base - self.archived < moving:
+            # room for what moves now and a quarter more: a reserve of a whole slot (a
+            # message a robot) was the largest part of the log at 10,000 robots
+            self._grow((self.archived + moving) * 5 // 4)
         self.archived = _archive(
             refs, start, count, self.log, lo, lo + self.width, self._base, self.archived
         )
@@ -209,7 +212,7 @@ class RecordBus(Bus):
     def _widen(self, width: int, refs, start, count) -> None:
         old, base = self.width, self._base
         self.width = width
-        log = np.zeros(self.slots * width + max(width, self.archived), self.dtype)
+        log = np.zeros(self.slots * width + self.archived * 5 // 4, self.dtype)
         if old > 0:  # each slot's rows, then the archive, where they now begin
             for k in range(self.slots):
                 _raw(log)[k * width : k * width + old] = _raw(self.log)[k * old : (k + 1) * old]
@@ -245,6 +248,20 @@ def _lossless(pairs, has, row, n: int, base: int):
     for k in range(count):
         inbox[k] = base + row[src[by[k]]]
     return src, dst, edges, inbox, ptr
+
+
+@njit(cache=True)
+def _referenced(refs, start, count, lo: int, hi: int) -> int:
+    """How many of the messages in rows ``lo:hi`` some live reference names."""
+    named = np.zeros(hi - lo, np.bool_)
+    k = 0
+    for r in range(len(start)):
+        for e in range(start[r], start[r] + count[r]):
+            a = refs[e]
+            if lo <= a < hi and not named[a - lo]:
+                named[a - lo] = True
+                k += 1
+    return k
 
 
 @njit(cache=True)

@@ -24,6 +24,33 @@ from sim.sensing import Sensed
 DRAWS = 64  # random draws kept ahead per robot (it takes at most one a round)
 
 
+def _draw(bits: np.ndarray, size: int) -> np.ndarray:
+    """``size`` back-off draws (0 to 3) from a robot's generator, kept as its PCG64 state
+    (``bits``: state and increment as 64-bit halves, then the buffered 32-bit draw), which
+    moves on in place: a numpy ``Generator`` per robot took 0.8 KB, this takes 48 bytes,
+    and the draws are the generator's own, bit for bit."""
+    bg = np.random.PCG64()
+    b = [int(x) for x in bits]
+    bg.state = {
+        "bit_generator": "PCG64",
+        "state": {"state": b[0] << 64 | b[1], "inc": b[2] << 64 | b[3]},
+        "has_uint32": b[4],
+        "uinteger": b[5],
+    }
+    out = np.random.Generator(bg).integers(0, 4, size=size).astype(np.int8)
+    bits[:] = _bits(bg)
+    return out
+
+
+def _bits(bg: np.random.BitGenerator) -> np.ndarray:
+    st = bg.state
+    s, inc = st["state"]["state"], st["state"]["inc"]
+    m = (1 << 64) - 1
+    return np.array(
+        [s >> 64, s & m, inc >> 64, inc & m, st["has_uint32"], st["uinteger"]], np.uint64
+    )
+
+
 def on_every_core() -> bool:
     """Whether a round may use every core: only in the main thread of a process that no
     pool started. Numba's default thread pool must not be entered by two threads at once
@@ -51,8 +78,9 @@ class ArrayEngine:
     What a robot remembers of others (heard messages, neighbours' places) lives in a block
     of a shared pool, as long as that robot needs: a robot in a crowd hears a hundred
     senders in a neighbour timeout, one on the edge a handful. A block that fills up moves
-    to the end of the pool at twice the size; the pool is packed again when a third of it
-    is left behind.
+    to the end of the pool, a quarter larger than it needs; the pool is packed again when
+    a ninth of it is left behind. (Blocks that doubled, and a pool packed at a third left
+    behind, held 2.3 slots for each one in use at 10,000 robots; this holds 1.5.)
     """
 
     def __init__(self, params: RobotParams, P: np.ndarray, capacity: int = 16) -> None:
@@ -61,8 +89,8 @@ class ArrayEngine:
         self.first = capacity
         self.ids: list[int] = []
         self.state = np.zeros(0, STATE)
-        self.draws = np.zeros((0, DRAWS), np.int64)
-        self.rngs: list[np.random.Generator] = []
+        self.draws = np.zeros((0, DRAWS), np.int8)
+        self.bits = np.zeros((0, 6), np.uint64)  # each robot's generator (``_draw``)
         self.out = np.zeros(0, MESSAGE)
         self.start = np.zeros(0, np.int64)  # each robot's block in the pool
         self.cap = np.zeros(0, np.int64)
@@ -70,7 +98,7 @@ class ArrayEngine:
         self.heard_t = np.zeros(0, np.int32)  # ... the rounds they were heard ...
         self.seen = np.zeros(0, SEEN)  # ... and neighbours' last known places
         self.end = 0  # the pool is used up to here
-        self._new: list[tuple[np.ndarray, np.ndarray]] = []  # rows added since last round
+        self._new: list[tuple[np.ndarray, ...]] = []  # rows added since last round
         self.moves = self.packs = 0  # blocks moved to the end, and times the pool was packed
         self.wide: bool | None = None  # every core (None: where ``on_every_core``)
 
@@ -78,18 +106,22 @@ class ArrayEngine:
     def add(self, rid: int, value: float, rng: np.random.Generator) -> None:
         row = new_state(rid, value, self.params)
         self.ids.append(rid)
-        self.rngs.append(rng)
-        self._new.append((row, rng.integers(0, 4, size=(1, DRAWS))))
+        if not isinstance(rng.bit_generator, np.random.PCG64):
+            raise TypeError("a robot's generator must be numpy's default (PCG64)")
+        bits = _bits(rng.bit_generator)
+        draws = _draw(bits, DRAWS)
+        self._new.append((row, draws[None, :], bits[None, :]))
 
     def _flush(self) -> None:
         """Rows added since the last round join the arrays in one go."""
         if not self._new:
             return
-        rows, draws = zip(*self._new, strict=True)
+        rows, draws, bits = zip(*self._new, strict=True)
         k = len(rows)
         self._new = []
         self.state = np.concatenate([self.state, *rows])
         self.draws = np.concatenate([self.draws, *draws])
+        self.bits = np.concatenate([self.bits, *bits])
         self.start = np.concatenate([self.start, np.full(k, -1, np.int64)])
         self.cap = np.concatenate([self.cap, np.zeros(k, np.int64)])
         self.out = np.zeros(len(self.ids), MESSAGE)
@@ -100,16 +132,15 @@ class ArrayEngine:
         self._flush()
         k = self.ids.index(rid)
         del self.ids[k]
-        del self.rngs[k]
-        for name in ("state", "draws", "start", "cap"):
+        for name in ("state", "draws", "bits", "start", "cap"):
             setattr(self, name, np.delete(getattr(self, name), k, axis=0))
         self.out = np.zeros(len(self.ids), MESSAGE)
 
     def _place(self, rows: np.ndarray, caps: np.ndarray) -> None:
         """New blocks of ``caps`` slots for ``rows`` at the end of the pool, with what
-        they held; the pool is packed first when a third of it is left behind."""
+        they held; the pool is packed first when a ninth of it is left behind."""
         live = int(self.cap.sum()) - int(self.cap[rows].sum())
-        if 2 * self.end > 3 * (live + int(caps.sum())) and self.end > 64:
+        if 8 * self.end > 9 * (live + int(caps.sum())) and self.end > 64:
             self._pack()
         need = self.end + int(caps.sum())
         if need > len(self.heard):
@@ -173,9 +204,9 @@ class ArrayEngine:
         )
         full = np.flatnonzero(need > self.cap)
         if len(full):  # blocks move, but what they hold keeps its place within them
-            self._place(full, np.maximum(need[full], 2 * self.cap[full]))
+            self._place(full, need[full] + need[full] // 4 + 4)
         for k in np.flatnonzero(st["draw"] >= DRAWS).tolist():
-            self.draws[k] = self.rngs[k].integers(0, 4, size=DRAWS)
+            self.draws[k] = _draw(self.bits[k], DRAWS)
             st["draw"][k] = 0
         steps = np.zeros((n, 2))
         waited = np.zeros(n, dtype=np.bool_)
@@ -216,7 +247,8 @@ class ArrayEngine:
     def nbytes(self) -> int:
         """Memory the engine holds: state, pool and draws (the messages its pool refers to
         are in the bus's log)."""
-        return sum(a.nbytes for a in (self.state, self.heard, self.heard_t, self.seen, self.draws))
+        arrays = (self.state, self.heard, self.heard_t, self.seen, self.draws, self.bits)
+        return sum(a.nbytes for a in (*arrays, self.out, self.start, self.cap))
 
 
 class RowView:

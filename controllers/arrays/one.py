@@ -97,7 +97,7 @@ class OneRobot:
         s["log"] = np.zeros(0, MESSAGE)  # the messages my heard table refers to
         s["heard_t"] = np.zeros(capacity, np.int32)
         s["seen"] = np.zeros(capacity, SEEN)
-        s["draws"] = rng.integers(0, 4, size=256)
+        s["draws"] = rng.integers(0, 4, size=256).astype(np.int8)
         s["out"] = np.zeros(1, MESSAGE)
         s["out"][0] = self._record_now()
 
