@@ -14,6 +14,7 @@ import time
 import numba
 import numpy as np
 
+from sim import engine
 from sim import scenario as sc
 from sim.loop import Simulation, collector_paused
 from sim.world import World
@@ -74,6 +75,20 @@ def peak_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
+def rss_mb() -> float:
+    """The process's resident memory now (Linux's ``/proc/self/statm``, in pages)."""
+    import os
+
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+
+
+def kb_per_robot(peak_mb: float, base_mb: float, n: int) -> float:
+    """What the process grew by, from before the world was built to its peak, a robot
+    (KB of 1,000 bytes)."""
+    return round((peak_mb - base_mb) * 2**20 / n / 1000, 2)
+
+
 def measure(
     n: int, avoidance: str, rounds: int, rule: str | None = None, drive: str = "joint"
 ) -> dict:
@@ -82,7 +97,11 @@ def measure(
     A row has its process to itself (``_fresh``), so the array engine takes every core, as
     in ``swarmorder run``; a pool's process would run it on one (``on_every_core``).
     """
-    sim = Simulation(bench_scenario(n, avoidance=avoidance, rule=rule, drive=drive))
+    s = bench_scenario(n, avoidance=avoidance, rule=rule, drive=drive)
+    if engine.supports(s.sorting.rule, s.avoidance.method):
+        engine.warm_up()  # the kernels' code is loaded before the baseline, not counted
+    base = rss_mb()
+    sim = Simulation(s)
     threads = 1
     if sim.engine is not None:
         threads = numba.get_num_threads()
@@ -100,6 +119,9 @@ def measure(
     rr = n * rounds
     per = wall / rr * 1e6
     peak = peak_rss_mb()  # the run's: taken before the reference world is built
+    # what the robots hold: their records, what they remember of others and the bus's
+    # log of the messages that memory refers to (the same rows every round)
+    held = (sim.engine.nbytes + sim.bus.log.nbytes) / n / 1000 if sim.engine else None
     tm = sim.timing
     row = {
         "n": n,
@@ -112,6 +134,8 @@ def measure(
         "robot_rounds_per_s": round(rr / wall, 1),
         "us_per_robot_round": round(per, 3),
         "peak_rss_mb": round(peak, 1),
+        "kb_per_robot": kb_per_robot(peak, base, n),
+        "robot_memory_kb": None if held is None else round(held, 2),
         "physics_share": round(tm["physics"] / wall, 3),
         "controllers_share": round(tm["controllers"] / wall, 3),
         "neighbours": round(nbrs, 1),
@@ -135,8 +159,10 @@ def physics_only(n: int, rounds: int, drive: str = "joint") -> dict:
     cell = side / k
     ij = np.array([(i, j) for i in range(k) for j in range(k)][:n], dtype=float)
     pts = (ij + 0.5) * cell + rng.uniform(-0.2, 0.2, (n, 2)) * (cell - 2 * s.robots.radius)
+    base = rss_mb()
     wall = _step_bare(s, dict(enumerate(pts.tolist())), rounds, rng)
     per = wall / (n * rounds) * 1e6
+    peak = peak_rss_mb()
     return {
         "n": n,
         "avoidance": "physics-only",
@@ -146,7 +172,8 @@ def physics_only(n: int, rounds: int, drive: str = "joint") -> dict:
         "us_per_robot_round": round(per, 3),
         "bare_pymunk_us_per_robot_round": round(per, 3),
         "ratio_to_bare": 1.0,
-        "peak_rss_mb": round(peak_rss_mb(), 1),
+        "peak_rss_mb": round(peak, 1),
+        "kb_per_robot": kb_per_robot(peak, base, n),
     }
 
 
@@ -157,6 +184,10 @@ def _fresh(fn, *args) -> dict:
 
     with ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as pool:
         return pool.submit(fn, *args).result()
+
+
+def _kb(v: float | None) -> str:
+    return "-" if v is None else f"{v:.1f}"
 
 
 def median_row(runs: list[dict]) -> dict:
@@ -193,7 +224,7 @@ def main(
         f"{'n':>6} {'rule':>5} {'avoidance':>9} {'drive':>5} {'engine':>7} {'threads':>7} "
         f"{'robot-rounds/s':>15} {'us/robot-round':>15} {'vs n=' + str(sizes[0]):>8} "
         f"{'physics':>8} {'controllers':>12} {'bare pymunk us/rr':>18} {'ratio':>6} "
-        f"{'neighbours':>10} {'peak MB':>8}"
+        f"{'neighbours':>10} {'peak MB':>8} {'KB/robot':>8} {'robot KB':>8}"
     )
     rows = []
     for drive, rule, avoidance in itertools.product(drives, rules, avoidances):
@@ -212,7 +243,8 @@ def main(
                 f"{row['physics_share']:>8.0%} {row['controllers_share']:>12.0%} "
                 f"{row['bare_pymunk_us_per_robot_round']:>18.2f} "
                 f"{row['ratio_to_bare']:>6.1f} {row['neighbours']:>10.1f} "
-                f"{row['peak_rss_mb']:>8.0f}",
+                f"{row['peak_rss_mb']:>8.0f} {row['kb_per_robot']:>8.1f} "
+                f"{_kb(row['robot_memory_kb']):>8}",
                 flush=True,
             )
     for drive, n in itertools.product(drives, physics or []):
@@ -221,7 +253,7 @@ def main(
         print(
             f"{n:>6} {'physics':>9} {drive:>5} {row['robot_rounds_per_s']:>15.0f} "
             f"{row['us_per_robot_round']:>15.2f}   (pymunk alone, no controllers) "
-            f"{row['peak_rss_mb']:>8.0f} MB"
+            f"{row['peak_rss_mb']:>8.0f} MB {row['kb_per_robot']:>8.1f} KB/robot"
         )
     if json_out:
         import json

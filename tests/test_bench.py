@@ -60,3 +60,14 @@ def test_bench_repeats_a_row_and_prints_its_medians(tmp_path):
 
 def test_bench_refuses_no_repeats_with_exit_2():
     assert main(["bench", "--sizes", "20", "--repeat", "0"]) == 2
+
+
+def test_a_robot_holds_under_5_kb(tmp_path):
+    """The engine issue's memory target, on what the robots hold (records, memory of
+    others, the bus's log their memory refers to): counted in bytes, so not flaky."""
+    out = tmp_path / "b.json"
+    args = ["bench", "--sizes", "400", "--rounds", "5", "--avoidance", "fgm", "--rule", "slots"]
+    assert main([*args, "--json", str(out)]) == 0
+    (row,) = json.loads(out.read_text())
+    assert 0.5 < row["robot_memory_kb"] < 5.0
+    assert row["kb_per_robot"] > 0
