@@ -82,18 +82,21 @@ def align(me, L, H, ht, S, P, mep: int) -> None:
     if me.key_v == me.root_v and me.sn == me.root_s:
         me.has_theta, me.theta = True, 0.0
     else:
+        # only probes of me count, taken in serial order: the few are sorted, not all
+        # that I hear (in a crowd of 300 that sort was most of a robot's round)
         sns = np.empty(me.nheard, np.int64)
         rows = np.empty(me.nheard, np.int64)
         k = 0
         for i in range(me.nheard):
-            if L[H[i].at].epoch == mep:
+            m = L[H[i].at]
+            if m.epoch == mep and m.probe_to == me.sn:
                 sns[k], rows[k] = H[i].sn, i
                 k += 1
         order = np.argsort(sns[:k])
         for q in range(k):
             i = rows[order[q]]
             m = L[H[i].at]
-            if m.probe_to != me.sn or not m.has_theta or not m.has_probe:
+            if not m.has_theta or not m.has_probe:
                 continue
             if not my_root(me, m) or ht[i] != me.round:
                 continue
@@ -126,11 +129,9 @@ def align(me, L, H, ht, S, P, mep: int) -> None:
             n_without += not m.has_theta
             n_near += 1
         if n_near > 0:
-            if n_without > 0:
-                pick = np.sort(sns[:n_near][without[:n_near]])
-            else:
-                pick = np.sort(sns[:n_near])
-            best_without = pick[me.round % len(pick)]
+            pick = sns[:n_near][without[:n_near]] if n_without > 0 else sns[:n_near]
+            # the serial at this round's place in sorted order (serials are unique)
+            best_without = np.partition(pick, me.round % len(pick))[me.round % len(pick)]
             j = seen_at(me, S, best_without)
             me.probe_to, me.has_probe = best_without, True
             me.probe_x, me.probe_y = S[j].x, S[j].y

@@ -96,15 +96,18 @@ def fresh(me, L, H, ht, P, sn: int) -> int:
     if sn == NONE:
         return -1
     i = find(H, me.nheard, sn)
-    if i < 0:
-        return -1
-    if (
+    return i if i >= 0 and fresh_row(me, L, H, ht, P, i) else -1
+
+
+@njit(cache=True, inline="always")
+def fresh_row(me, L, H, ht, P, i: int) -> bool:
+    """``fresh`` of the sender in row ``i`` of my table (a sender has one row), without
+    looking it up again."""
+    return (
         ht[i] >= me.round - P.fresh_rounds
         and L[H[i].at].epoch == me.epoch
         and my_root(me, L[H[i].at])
-    ):
-        return i
-    return -1
+    )
 
 
 @njit(cache=True)
@@ -522,9 +525,9 @@ def jump(me, L, H, ht, S, P, mep: int, pi: int) -> int:
     for k in range(me.nheard):
         if L[H[k].at].epoch != mep:
             continue
-        i = fresh(me, L, H, ht, P, H[k].sn)
-        if i < 0:
+        if not fresh_row(me, L, H, ht, P, k):
             continue
+        i = k
         m = L[H[i].at]
         if not (m.go and m.on_path and key_lt(m.key_v, m.sn, me.key_v, me.sn)):
             continue
@@ -678,31 +681,30 @@ def candidates(me, L, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
         ):
             ops[k], targets[k] = DELETE, H[gi].sn
             k += 1
-        # insertions, largest key first; none that would sit behind a descent
-        last_v, last_s = np.inf, 0
-        while True:
-            bi = -1
-            for i in range(me.nheard):
-                s = L[H[i].at]
-                if s.epoch != mep or s.sn == me.sn or s.parent != me.parent or not s.go:
-                    continue
-                if not my_root(me, s) or s.on_path:
-                    continue
-                if not (key_lt(pv, ps, s.key_v, s.sn) and key_lt(s.key_v, s.sn, me.key_v, me.sn)):
-                    continue
-                if L[H[pi].at].has_top and key_lt(
-                    s.key_v, s.sn, L[H[pi].at].top_v, L[H[pi].at].top_s
-                ):
-                    continue
-                if not key_lt(s.key_v, s.sn, last_v, last_s) and last_v != np.inf:
-                    continue
-                if bi < 0 or key_lt(L[H[bi].at].key_v, H[bi].sn, s.key_v, s.sn):
-                    bi = i
-            if bi < 0:
-                break
-            last_v, last_s = L[H[bi].at].key_v, H[bi].sn
-            if in_reach(me, L, H, S, P, H[bi].sn, strict, True):
-                ops[k], targets[k] = INSERT, H[bi].sn
+        # insertions, largest key first; none that would sit behind a descent. The few
+        # that qualify are gathered in one pass over what I heard, then ordered (keys
+        # are unique): a pass per candidate was a large part of a round in a crowd
+        rows = np.empty(me.nheard, np.int64)
+        q = 0
+        for i in range(me.nheard):
+            s = L[H[i].at]
+            if s.epoch != mep or s.sn == me.sn or s.parent != me.parent or not s.go:
+                continue
+            if not my_root(me, s) or s.on_path:
+                continue
+            if not (key_lt(pv, ps, s.key_v, s.sn) and key_lt(s.key_v, s.sn, me.key_v, me.sn)):
+                continue
+            if L[H[pi].at].has_top and key_lt(s.key_v, s.sn, L[H[pi].at].top_v, L[H[pi].at].top_s):
+                continue
+            c = q  # insertion sort, largest key first
+            while c > 0 and key_lt(L[H[rows[c - 1]].at].key_v, H[rows[c - 1]].sn, s.key_v, s.sn):
+                rows[c] = rows[c - 1]
+                c -= 1
+            rows[c] = i
+            q += 1
+        for c in range(q):
+            if in_reach(me, L, H, S, P, H[rows[c]].sn, strict, True):
+                ops[k], targets[k] = INSERT, H[rows[c]].sn
                 k += 1
     else:
         if grand_ok and (key_lt(me.key_v, me.sn, pv, ps) or L[H[pi].at].leaving):
