@@ -9,6 +9,7 @@ from __future__ import annotations
 import gc
 import itertools
 import math
+import os
 import time
 
 import numba
@@ -77,8 +78,6 @@ def peak_rss_mb() -> float:
 
 def rss_mb() -> float:
     """The process's resident memory now (Linux's ``/proc/self/statm``, in pages)."""
-    import os
-
     with open("/proc/self/statm") as f:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
 

@@ -83,7 +83,7 @@ def align(me, L, H, ht, S, P, mep: int) -> None:
         me.has_theta, me.theta = True, 0.0
     else:
         # only probes of me count, taken in serial order: the few are sorted, not all
-        # that I hear (in a crowd of 300 that sort was most of a robot's round)
+        # that I hear (in a crowd of 300 that sort was a third of a robot's round)
         sns = np.empty(me.nheard, np.int64)
         rows = np.empty(me.nheard, np.int64)
         k = 0

@@ -522,12 +522,9 @@ def jump(me, L, H, ht, S, P, mep: int, pi: int) -> int:
     if not may_jump(me, L, H, P):
         return NONE
     best = bracket = -1
-    for k in range(me.nheard):
-        if L[H[k].at].epoch != mep:
+    for i in range(me.nheard):
+        if L[H[i].at].epoch != mep or not fresh_row(me, L, H, ht, P, i):
             continue
-        if not fresh_row(me, L, H, ht, P, k):
-            continue
-        i = k
         m = L[H[i].at]
         if not (m.go and m.on_path and key_lt(m.key_v, m.sn, me.key_v, me.sn)):
             continue
@@ -683,7 +680,7 @@ def candidates(me, L, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
             k += 1
         # insertions, largest key first; none that would sit behind a descent. The few
         # that qualify are gathered in one pass over what I heard, then ordered (keys
-        # are unique): a pass per candidate was a large part of a round in a crowd
+        # are unique), rather than found with a pass each
         rows = np.empty(me.nheard, np.int64)
         q = 0
         for i in range(me.nheard):
