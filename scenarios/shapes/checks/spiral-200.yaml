@@ -1,0 +1,13 @@
+# SPEC §10: a shape check made after the rules, at a size or with a fault the rules were
+# not tuned on (see the README's "Shapes"), at the paper's density (side 100 * sqrt(n / 60)).
+name: spiral-200
+seed: 0
+world:
+  size: [182.6, 182.6]
+robots:
+  count: 200
+formation:
+  shape: spiral
+stop:
+  until: line
+  max_rounds: 4000

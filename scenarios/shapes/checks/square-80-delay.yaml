@@ -1,0 +1,14 @@
+# SPEC §10: a shape check made after the rules, at a size or with a fault the rules were
+# not tuned on (see the README's "Shapes"), at the paper's density (side 100 * sqrt(n / 60)).
+name: square-80-delay
+seed: 0
+world:
+  size: [115.5, 115.5]
+robots:
+  count: 80
+formation:
+  shape: square
+stop:
+  until: line
+  max_rounds: 4000
+bus: {delay: 1}
