@@ -174,6 +174,13 @@ def test_shapes_agree(shape, n, seed, rounds):
     assert objects.result(0.0).line["formed"]
 
 
+def test_a_ring_whose_robots_jump_back_agrees():
+    # robots far ahead of their places jump back (operations._back): 15 times in these
+    # 200 rounds, none in the runs above
+    s = _shape("ring", 150, 0)
+    _agree(Simulation(s, engine="objects"), Simulation(s, engine="arrays"), rounds=200)
+
+
 def test_a_shape_that_loses_its_min_agrees():
     # a new root keeps the heading of the shape the swarm has been building
     s = _shape("square", 30, 2, events=[{"round": 150, "remove_rank": [0]}])

@@ -1,5 +1,7 @@
 """Each topological operation on a small hand-built tree, before and after (SPEC §4.2)."""
 
+import math
+
 import pytest
 from harness import NONE, HandSwarm
 
@@ -112,3 +114,28 @@ def test_an_insertion_on_a_shape_leaves_no_robot_above_it_off_the_path():
     for _ in range(6):
         sw.step()
         assert all(sw.ctrl[k].on_path for k in (0, 1, 2, 3, 4, 5))
+
+
+def _hung_ahead(shape: str) -> HandSwarm:
+    # path R(0) - P1(10) - ... - P12(120) round a loop (radius 40) whose ends P1 and P12
+    # stand near each other; U(5) hangs from P12, far ahead of its place (after R). In
+    # U's reach: P1 and P12 only, so no path robot below its key to jump to, nor its
+    # grandparent P11
+    at = [(10.0, -20.0)] + [
+        (40 * math.cos(math.radians(a)), 40 + 40 * math.sin(math.radians(a)))
+        for a in range(-90, 250, 30)
+    ]
+    robots = {k: (10 * k, p) for k, p in enumerate(at)}
+    robots[13] = (5, (-8.0, -3.0))
+    parents = {k: k - 1 for k in range(13)} | {0: NONE, 13: 12}
+    return HandSwarm(robots, parents=parents, params=RobotParams.of(rule="slots", shape=shape))
+
+
+def test_on_a_ring_a_robot_far_ahead_of_its_place_jumps_back():
+    # to the smallest key above its own in reach, P1, eleven places back of its parent;
+    # the paper's navigation would take P11, one place back, once in its reach
+    assert _hung_ahead("ring").run_until_change() == (13, 12, 1)
+
+
+def test_on_the_line_a_robot_ahead_of_its_place_does_not_jump_back():
+    assert _hung_ahead("line").run_until_change() is None

@@ -15,8 +15,9 @@ import numpy as np
 from numba import njit
 
 from controllers.arrays.pymath import hypot
-from controllers.arrays.shapes import across, wrap
+from controllers.arrays.shapes import across, closed, wrap
 from controllers.sorting.detour import DETOUR_DONE, DETOUR_ROUNDS, ROPE_AFTER, ROPE_GAIN
+from controllers.sorting.operations import BACK_HOPS
 from controllers.sorting.trees import COUNT_DROP, COUNT_SETTLE, STRAY, STRAY_STUCK, STRAY_WORD
 
 NONE = -1
@@ -548,7 +549,7 @@ def jump(me, L, H, ht, S, P, mep: int, pi: int) -> int:
     if bracket >= 0:
         best = bracket
     if best < 0:
-        return NONE
+        return back(me, L, H, ht, S, P, pi)
     b = L[H[best].at]
     parent_ok = (
         pi >= 0 and L[H[pi].at].on_path and key_lt(L[H[pi].at].key_v, H[pi].sn, me.key_v, me.sn)
@@ -563,6 +564,47 @@ def jump(me, L, H, ht, S, P, mep: int, pi: int) -> int:
     ):
         return NONE  # I am where I belong
     return b.sn
+
+
+@njit(cache=True)
+def backs_to(me, L, H, S, P, i: int, pi: int) -> bool:
+    """``_backs_to``: may I jump back to the sender of row ``i`` (``pi``: my parent's
+    peer row)?"""
+    if not (P.shaped and closed(P.shape)):
+        return False
+    m = L[H[i].at]
+    if pi < 0 or not L[H[pi].at].on_path or not (m.go and m.on_path):
+        return False
+    if not key_lt(me.key_v, me.sn, m.key_v, m.sn):
+        return False
+    if not key_lt(m.key_v, m.sn, L[H[pi].at].key_v, H[pi].sn):
+        return False
+    if m.dist > L[H[pi].at].dist - BACK_HOPS:
+        return False
+    if m.succ and key_lt(m.succ_v, m.succ_s, m.key_v, m.sn):
+        return False
+    if behind(m) or not in_reach(me, L, H, S, P, m.sn, True, True):
+        return False
+    j = seen_at(me, S, m.sn)
+    return not across(me, P, S[j].x, S[j].y)
+
+
+@njit(cache=True)
+def back(me, L, H, ht, S, P, pi: int) -> int:
+    """``_back``: on a ring or a square, the path robot in reach with the smallest key
+    above mine to jump back to, below my parent's; NONE if none."""
+    best = -1
+    for i in range(me.nheard):
+        if not fresh_row(me, L, H, ht, P, i):
+            continue
+        m = L[H[i].at]
+        if m.sn == me.parent or m.requesting or not backs_to(me, L, H, S, P, i, pi):
+            continue
+        if is_above_of(me, L, H, ht, P, me.sn, m.parent):
+            continue
+        if best < 0 or key_lt(m.key_v, m.sn, L[H[best].at].key_v, H[best].sn):
+            best = i
+    return H[best].sn if best >= 0 else NONE
 
 
 @njit(cache=True)
@@ -785,7 +827,10 @@ def valid(me, L, H, ht, S, P, mep: int, op: int, target: int) -> bool:
             may_jump(me, L, H, P)
             and i >= 0
             and L[H[i].at].on_path
-            and key_lt(L[H[i].at].key_v, H[i].sn, me.key_v, me.sn)
+            and (
+                key_lt(L[H[i].at].key_v, H[i].sn, me.key_v, me.sn)
+                or backs_to(me, L, H, S, P, i, peer(me, L, H, me.parent, mep))
+            )
             and not behind(L[H[i].at])
             and in_reach(me, L, H, S, P, target, True, False)
             and not is_above_of(me, L, H, ht, P, me.sn, L[H[i].at].parent)
@@ -819,7 +864,8 @@ def can_accept(me, L, H, ht, S, P, mep: int, i: int) -> bool:
             and not key_lt(me.key_v, me.sn, me.top_v, me.top_s)
             and not m.on_path
             and key_lt(m.sub_v, m.sub_s, me.gmax_v, me.gmax_s)
-            and key_lt(me.key_v, me.sn, m.key_v, m.sn)
+            # below me, or on a ring or a square jumping back (``back``)
+            and (key_lt(me.key_v, me.sn, m.key_v, m.sn) or (P.shaped and closed(P.shape)))
             and m.sn != me.parent
             and m.sn != me.fparent
             and not is_above_of(me, L, H, ht, P, m.sn, me.parent)

@@ -22,7 +22,15 @@ from controllers.messages import (
     Message,
 )
 from controllers.readings import Readings, Vec
+from controllers.shapes import closed
 from controllers.sorting.detour import DETOUR_ROUNDS, ROPE_AFTER, ROPE_GAIN
+
+# a jump back (``_back``) skips at least this many places of the path (hops to the min,
+# ``dist``); nearer, the paper's navigation to the parent's parent does. Of 5 and 10, 10
+# formed as many closed shapes as the code without jumps back, and 5 two fewer (125,
+# 123 and 125 of 132 runs: ring-120, square-80, ring-150, square-100/150/200 at seeds
+# 0-11, the rings and squares of ``scenarios/shapes/checks`` at seeds 4-7)
+BACK_HOPS = 10
 
 
 @dataclass(slots=True)
@@ -245,7 +253,7 @@ class Operations:
                 self._may_jump()
                 and m is not None
                 and m.on_path
-                and m.key < self.key
+                and (m.key < self.key or self._backs_to(m, self._peer(self.parent, msgs), rd))
                 and not _behind(m.top, m.key)
                 and self._in_reach(target, rd)
                 and self.sn not in self._ancestors(m.parent)
@@ -269,7 +277,8 @@ class Operations:
                 and not _behind(self.top, self.key)
                 and not m.on_path
                 and m.sub_max < self.gmax
-                and self.key < m.key
+                # below me, or on a ring or a square jumping back (``_back``)
+                and (self.key < m.key or (self.shaped and closed(self.opts.shape)))
                 and m.sn not in (self.parent, self.fparent)
                 and m.sn not in self._ancestors(self.parent)  # not, as I can tell, above me
             )
@@ -321,7 +330,7 @@ class Operations:
                 best = m
         best = bracket or best
         if best is None:
-            return None
+            return self._back(msgs, rd, pm)
         parent_ok = (
             pm is not None and pm.on_path and pm.key < self.key and not _behind(pm.top, pm.key)
         )
@@ -330,6 +339,47 @@ class Operations:
         if parent_ok and pm.succ_key is not None and self.key < pm.succ_key:
             return None  # I am where I belong: between my parent and its successor
         return best.sn
+
+    def _back(self, msgs: dict[int, Message], rd: Readings, pm: Message | None) -> int | None:
+        """On a ring or a square, a branch robot that hangs from a path robot above its
+        own key, with no path robot below its key in reach, jumps back: to the path robot
+        in reach with the smallest key above its own, at least ``BACK_HOPS`` places back.
+        The paper's navigation takes the parent's parent, a place a handshake: on a ring
+        of 500, the last robots off the path, 100 to 200 places ahead of their own, came
+        back about a place every five rounds. A jump back cannot close a cycle for the
+        reason a jump cannot (``_jump``)."""
+        best: Message | None = None
+        for sn in msgs:
+            m = self._fresh(sn)
+            if (
+                m is None
+                or sn == self.parent
+                or m.requesting
+                or not self._backs_to(m, pm, rd)
+                or self.sn in self._ancestors(m.parent)
+            ):
+                continue
+            if best is None or m.key < best.key:
+                best = m
+        return best.sn if best is not None else None
+
+    def _backs_to(self, m: Message, pm: Message | None, rd: Readings) -> bool:
+        """Whether I may jump back to ``m`` (``_back``), my parent's message ``pm``: a
+        path robot between my key and my parent's, in reach, not across the shape (where
+        ``_reattach`` would take me away again), nor about to be repaired or behind a
+        descent."""
+        if not (self.shaped and closed(self.opts.shape)):
+            return False
+        if pm is None or not pm.on_path or not (m.go and m.on_path):
+            return False
+        return (
+            self.key < m.key < pm.key
+            and m.dist <= pm.dist - BACK_HOPS
+            and not (m.succ_key is not None and m.succ_key < m.key)
+            and not _behind(m.top, m.key)
+            and self._in_reach(m.sn, rd, True, True)
+            and not self._across(rd.neighbours[m.sn])
+        )
 
     def _yield(self, gm: Message, rd: Readings) -> bool:
         """On a shape, I leave the deletion of my parent to my path successor, which then

@@ -1,5 +1,5 @@
 # SPEC §10: 1000 robots sort themselves into a ring at the paper's density (side
-# 100 * sqrt(n / 60)). Not yet formed within max_rounds: see README, "Shapes".
+# 100 * sqrt(n / 60)). Seed 0 forms at round 4,696 (README, "Shapes").
 name: ring-1000
 seed: 0
 world:
