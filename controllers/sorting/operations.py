@@ -302,7 +302,8 @@ class Operations:
 
     def _jump(self, msgs: dict[int, Message], rd: Readings, pm: Message | None) -> int | None:
         """The path robot to jump to: the largest key below mine among the path robots I
-        hear and can reach, if it is nearer my place than my parent is. I am off the path,
+        hear and can reach, if it is nearer my place than my parent is (if there is none,
+        on a ring or a square, one to jump back to: ``_back``). I am off the path,
         so no path robot is in my subtree and the jump cannot close a cycle; to be sure my
         own view is not stale, I must have been off the path a few rounds and not have
         accepted a request lately."""
