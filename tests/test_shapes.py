@@ -226,6 +226,17 @@ def test_a_ring_whose_path_hangs_across_it_still_forms():
     assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
 
 
+@pytest.mark.parametrize("seed", [4, 8])
+def test_a_ring_whose_upper_ranks_hang_round_it_on_a_taut_rope_still_forms(seed):
+    """Ring of 150, seeds 4 and 8: the path's last robots hung round the ring, inside and
+    outside it in turn, every edge at full length, so that no robot could fold; at round
+    1,500 they were still 40-53 from their slots. A robot stuck on such a rope now goes to
+    the midpoint of its path neighbours (``detour._taut``) until it can fold."""
+    sim, res = _run("ring", 150, seed, 1500)
+    assert _best_fit_error("ring", _by_key(sim)) <= 0.5
+    assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
+
+
 def test_a_spiral_does_not_close_before_its_robots_are_near_their_slots():
     """Seed 3 of 120: closing 20 rounds after the path held everyone, with robots still far
     from their loose slots, packed them into the wrong arms (26 inversions after 3,000

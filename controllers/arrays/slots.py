@@ -17,6 +17,7 @@ from controllers.arrays.pymath import hypot
 from controllers.arrays.shapes import (
     SPIRAL,
     centre,
+    closed,
     loose,
     shape_n,
     shape_slot,
@@ -561,6 +562,10 @@ def _own_goal(me, L, H, ht, S, P, mep: int, px: float, py: float, lanes: bool, w
         return True, gx, gy
     if me.on_path:
         ok, gx, gy = slot_goal(me, P)
+        if ok and taut(me, P):
+            jf = seen_at(me, S, me.fparent)
+            if jf >= 0:
+                return True, (px + S[jf].x) / 2, (py + S[jf].y) / 2
         if ok:
             if lanes:
                 gx, gy = by_lane(me, P, gx, gy, walls)
@@ -658,6 +663,16 @@ def tug_stalled(me, P, sx: float, sy: float) -> None:
         me.stalled = 0
         me.tug_sn, me.tug_until = NONE, 0
         me.untugged_until = me.round + UNTUGGED
+
+
+@njit(cache=True)
+def taut(me, P) -> bool:
+    """``_taut``: I am on a rope hung round a ring or a square, where no robot can fold."""
+    if not (P.shaped and closed(P.shape)):
+        return False
+    if me.fold_wait < FOLD_AFTER or me.folded or not me.has_est:
+        return False
+    return hypot(me.est_x, me.est_y) > DETOUR_DONE
 
 
 @njit(cache=True)

@@ -33,6 +33,13 @@ robots. It leaves the path the same way, when its two path neighbours are within
 each other (it is the fold of the rope, and its child can take its parent), and comes back
 as any branch robot does: hanging from the robots of the shape, on its own side of it,
 until it is inserted at its place.
+
+A rope can also hang round the shape with every edge at full length, its robots inside
+and outside the shape in turn: then no robot's path neighbours are within reach of each
+other, and none can fold (ring-150 seeds 4 and 8: the last seven or eight ranks, 25 to 60
+from their slots for 3,600 rounds). A robot stuck on such a rope (``_taut``) goes to the
+midpoint of its path neighbours, the paper's step, instead of to its slot: the rope
+shortens, its robots come nearer their slots, and a fold becomes possible.
 """
 
 from __future__ import annotations
@@ -115,6 +122,22 @@ class Detour:
             and d > DETOUR_DONE
             and bool(self.held_by)
             and self._folded
+        )
+
+    @property
+    def _taut(self) -> bool:
+        """On a ring or a square: whether I am on a rope hung round the shape, where no
+        robot can fold: on the path, far from my slot and for ``FOLD_AFTER`` rounds no
+        nearer it, with my two path neighbours out of reach of each other. Then I go to
+        their midpoint, the paper's step, and not to my slot (``motion._own_goal``)."""
+        est = self._goal_est
+        return (
+            self.shaped
+            and closed(self.opts.shape)
+            and self._fold_wait >= FOLD_AFTER
+            and not self._folded
+            and est is not None
+            and math.hypot(*est) > DETOUR_DONE
         )
 
     @property

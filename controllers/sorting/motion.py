@@ -186,9 +186,11 @@ class Motion:
             return self._toward(target, rd)
         if self.on_path:
             goal = self._slot_goal() if self.slots else None
+            fp = nb.get(self.fparent)
+            if goal is not None and fp is not None and self._taut:
+                return (pp[0] + fp[0]) / 2, (pp[1] + fp[1]) / 2
             if goal is not None:
                 return self._by_lane(goal, rd) if lanes else goal
-            fp = nb.get(self.fparent)
             if fp is None:
                 return None
             g = (pp[0] + fp[0]) / 2, (pp[1] + fp[1]) / 2
