@@ -50,16 +50,18 @@ def slot(to_min: Vec, to_max: Vec, rank: int, length: int) -> Vec:
     return (to_min[0] + (to_max[0] - to_min[0]) * f, to_min[1] + (to_max[1] - to_min[1]) * f)
 
 
-def beside_gap(a: Vec, b: Vec, off: float) -> Vec:
+def beside_gap(a: Vec, b: Vec, off: float, ref: Vec = ZERO, toward: bool = True) -> Vec:
     """A waiting point beside the middle of the path edge from ``a`` to ``b``, ``off`` from
     it on the side I am on: where a robot to be inserted between them waits out of the
-    way of the robots on the line."""
+    way of the robots on the line. With ``ref``: on the side of ``ref`` (``toward``) or
+    the other (a ring's or a square's centre, ``motion._beside``)."""
     mx, my = (a[0] + b[0]) / 2, (a[1] + b[1]) / 2
     lx, ly = b[0] - a[0], b[1] - a[1]
     norm = math.hypot(lx, ly)
     if norm < 1e-9:
         return (mx, my)
     nx, ny = -ly / norm, lx / norm
-    if nx * -mx + ny * -my < 0:  # the normal pointing from the edge toward me
+    s = nx * (ref[0] - mx) + ny * (ref[1] - my)  # > 0: the normal points toward ref
+    if (s < 0) if toward else (s > 0):
         nx, ny = -nx, -ny
     return (mx + nx * off, my + ny * off)

@@ -237,6 +237,18 @@ def test_a_ring_whose_upper_ranks_hang_round_it_on_a_taut_rope_still_forms(seed)
     assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
 
 
+@pytest.mark.parametrize("n,seed", [(100, 2), (150, 8)])
+def test_a_square_whose_branch_robot_is_stuck_at_a_corner_still_forms(n, seed):
+    """Square of 100 seed 2 and of 150 seed 8: a branch robot outside a corner, a long way
+    from its place, to round 4,000 (in the first, it took the robots round the corner as
+    parents and the re-attachment took it back, every four rounds). Its waiting point is
+    now on its own side of the square (``motion._beside``), and a path that wraps round
+    the square leaves it at once (``operations._shortcut``)."""
+    sim, res = _run("square", n, seed, 1500)
+    assert _best_fit_error("square", _by_key(sim)) <= 0.5
+    assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
+
+
 def test_a_spiral_does_not_close_before_its_robots_are_near_their_slots():
     """Seed 3 of 120: closing 20 rounds after the path held everyone, with robots still far
     from their loose slots, packed them into the wrong arms (26 inversions after 3,000

@@ -242,6 +242,8 @@ STATE = np.dtype(
         ("fold_best", np.float64),
         ("fold_wait", np.int32),
         ("folded", np.bool_),
+        ("far_since", np.int32),  # ``operations._shortcut``
+        ("far_parent", np.int32),
     ]
 )
 
@@ -353,7 +355,7 @@ def new_state(sn: int, value: float, params: RobotParams) -> np.ndarray:
     r["troot_v"], r["troot_s"] = v, sn
     r["top_v"], r["top_s"] = v, sn
     r["probe_to"], r["tug_sn"], r["following"], r["going_round"] = NONE, NONE, NONE, NONE
-    r["rope_child"] = NONE
+    r["rope_child"], r["far_since"], r["far_parent"] = NONE, -1, NONE
     r["lane_best"] = r["lane_from"] = np.inf
     r["f_side"], r["f_hit"], r["f_best"], r["f_following"] = 1.0, np.inf, np.inf, NONE
     r["size"], r["factor"], r["fold_best"] = 1, 1.0, np.inf

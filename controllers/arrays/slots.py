@@ -19,6 +19,7 @@ from controllers.arrays.shapes import (
     centre,
     closed,
     loose,
+    outside,
     shape_n,
     shape_slot,
     slot_point,
@@ -60,16 +61,41 @@ def theta_from(ix: float, iy: float, yx: float, yy: float, your_theta: float):
 
 
 @njit(cache=True)
-def beside_gap(ax: float, ay: float, bx: float, by: float, off: float):
+def beside_ref(ax, ay, bx, by, off: float, rx: float, ry: float, toward: bool):
+    """``beside_gap`` with ``ref`` and ``toward``."""
     mx, my = (ax + bx) / 2, (ay + by) / 2
     lx, ly = bx - ax, by - ay
     norm = hypot(lx, ly)
     if norm < 1e-9:
         return mx, my
     nx, ny = -ly / norm, lx / norm
-    if nx * -mx + ny * -my < 0:
+    s = nx * (rx - mx) + ny * (ry - my)
+    if (s < 0) if toward else (s > 0):
         nx, ny = -nx, -ny
     return mx + nx * off, my + ny * off
+
+
+@njit(cache=True)
+def beside_gap(ax: float, ay: float, bx: float, by: float, off: float):
+    return beside_ref(ax, ay, bx, by, off, 0.0, 0.0, True)
+
+
+@njit(cache=True)
+def beside_shape(me, P, ax: float, ay: float, bx: float, by: float):
+    """``_beside``: ``beside_gap``, on a ring or a square on my side of the shape."""
+    if not (closed(P.shape) and me.has_theta and me.has_min and me.has_heading):
+        return beside_gap(ax, ay, bx, by, P.beside)
+    if me.count == 0:
+        return beside_gap(ax, ay, bx, by, P.beside)
+    n, sp = shape_n(me), P.spacing * me.factor
+    ux, uy = turn(-me.min_x, -me.min_y, -me.heading)
+    off = outside(P.shape, n, sp, ux, uy)
+    if abs(off) <= sp / 2:
+        return beside_gap(ax, ay, bx, by, P.beside)
+    _, c0, c1 = centre(P.shape, n, sp)
+    rcx, rcy = turn(c0, c1, me.heading)
+    cx, cy = turn(me.min_x + rcx, me.min_y + rcy, -me.theta)
+    return beside_ref(ax, ay, bx, by, P.beside, cx, cy, off < 0)
 
 
 # --------------------------------------------------------------- the frame
@@ -426,7 +452,7 @@ def waiting_point(me, L, H, S, P, px: float, py: float):
         and key_lt(me.key_v, me.sn, pm.succ_v, pm.succ_s)
     )
     if js >= 0 and bracketed:
-        return beside_gap(px, py, S[js].x, S[js].y, P.beside)
+        return beside_shape(me, P, px, py, S[js].x, S[js].y)
     if pm.on_path and me.has_theta and P.shaped:
         below = key_lt(me.key_v, me.sn, pm.key_v, pm.sn)
         return shape_wait(me, L, H, S, P, px, py, pm.dist, bracketed, below)
@@ -459,7 +485,7 @@ def shape_wait(me, L, H, S, P, px: float, py: float, d: int, bracketed: bool, be
         if not okn:
             return beside_parent(me, L, H, S, P, px, py)
         tx, ty = turn(nx - hx, ny - hy, -me.theta)
-        return beside_gap(px, py, px + tx, py + ty, P.beside)
+        return beside_shape(me, P, px, py, px + tx, py + ty)
     hops = max(1, int(np.rint(P.seek / (P.spacing * me.factor * stretch(me, P)))))
     f = d - hops if below else d + hops
     oka, pax, pay = shape_slot(me, P, f - 1)
@@ -468,7 +494,7 @@ def shape_wait(me, L, H, S, P, px: float, py: float, d: int, bracketed: bool, be
         return beside_parent(me, L, H, S, P, px, py)
     ax, ay = turn(pax - hx, pay - hy, -me.theta)
     bx, by = turn(pbx - hx, pby - hy, -me.theta)
-    return beside_gap(px + ax, py + ay, px + bx, py + by, P.beside)
+    return beside_shape(me, P, px + ax, py + ay, px + bx, py + by)
 
 
 # ------------------------------------------------------------- the tugs

@@ -16,8 +16,14 @@ from numba import njit
 
 from controllers.arrays.pymath import hypot
 from controllers.arrays.shapes import across, closed, wrap
-from controllers.sorting.detour import DETOUR_DONE, DETOUR_ROUNDS, ROPE_AFTER, ROPE_GAIN
-from controllers.sorting.operations import BACK_HOPS
+from controllers.sorting.detour import (
+    DETOUR_DONE,
+    DETOUR_ROUNDS,
+    FOLD_AFTER,
+    ROPE_AFTER,
+    ROPE_GAIN,
+)
+from controllers.sorting.operations import BACK_HOPS, SHORTCUT_FAR
 from controllers.sorting.trees import COUNT_DROP, COUNT_SETTLE, STRAY, STRAY_STUCK, STRAY_WORD
 
 NONE = -1
@@ -660,6 +666,47 @@ def reattach(me, L, H, ht, S, P, mep: int) -> int:
 
 
 @njit(cache=True)
+def shortcut(me, L, H, ht, S, P, mep: int) -> int:
+    """``_shortcut``: on a ring or a square, a path robot below mine, nearer me than half
+    my parent's distance and at least two places back, once my parent has stood far off
+    for ``FOLD_AFTER`` rounds; NONE: none."""
+    whole = me.count > 0 and me.length >= me.count
+    if not (P.shaped and closed(P.shape) and me.on_path and whole):
+        me.far_since = -1
+        return NONE
+    jp = seen_at(me, S, me.parent) if me.parent != NONE else -1
+    far = hypot(S[jp].x, S[jp].y) if jp >= 0 else 0.0
+    if far <= SHORTCUT_FAR * P.spacing:
+        me.far_since = -1
+        return NONE
+    if me.far_since < 0 or me.far_parent != me.parent:
+        me.far_since, me.far_parent = me.round, me.parent
+    if me.round - me.far_since < FOLD_AFTER:
+        return NONE
+    if me.round - me.accepted_at <= P.jump_lock:
+        return NONE
+    best_d, best_sn = -1, NONE
+    for i in range(me.nheard):
+        m = L[H[i].at]
+        if m.epoch != mep or m.sn == me.parent:
+            continue
+        if not (m.go and my_root(me, m)) or m.stale or m.requesting or not m.on_path:
+            continue
+        if not key_lt(m.key_v, m.sn, me.key_v, me.sn) or m.dist >= me.dist - 1:
+            continue
+        if not in_reach(me, L, H, S, P, m.sn, True, False):
+            continue
+        j = seen_at(me, S, m.sn)
+        if hypot(S[j].x, S[j].y) >= far / 2:
+            continue
+        if is_above_of(me, L, H, ht, P, me.sn, m.parent):
+            continue
+        if best_sn == NONE or m.dist > best_d or (m.dist == best_d and m.sn < best_sn):
+            best_d, best_sn = m.dist, m.sn
+    return best_sn
+
+
+@njit(cache=True)
 def behind(m) -> bool:
     """``operations._behind`` for a message: a path robot below a larger key."""
     return m.has_top and key_lt(m.key_v, m.sn, m.top_v, m.top_s)
@@ -700,6 +747,8 @@ def candidates(me, L, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
         return 0
     if P.slots and strict:
         t = reattach(me, L, H, ht, S, P, mep)
+        if t == NONE:
+            t = shortcut(me, L, H, ht, S, P, mep)
         if t != NONE:
             ops[0], targets[0] = REATTACH, t
             return 1

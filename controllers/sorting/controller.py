@@ -120,6 +120,8 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self._pinned = 0  # rounds in a row the min's edge cut my step beside a wall
         self._roped = 0  # rounds in a row my parent's edge held me back as I followed a child
         self._rope_child = NONE  # that child
+        self._far_since = -1  # round since which my path parent stood far off (-1: it does not)
+        self._far_parent = NONE  # that parent
         self.leaving = 0  # rounds left asking my children to take my parent (0: not)
         self.detour = 0  # rounds left on my own way round, hanging from a new parent
         self._go_round: int | None = None  # the round I joined a tree that goes

@@ -413,7 +413,7 @@ class Motion:
         succ = nb.get(pm.fparent) if pm.on_path and pm.fparent != NONE else None
         bracketed = pm.succ_key is not None and pm.key < self.key < pm.succ_key
         if succ is not None and bracketed:
-            return beside_gap(pp, succ, self.opts.beside)
+            return self._beside(pp, succ)
         th = self.theta
         if pm.on_path and th is not None and self.shaped:
             return self._shape_wait(pp, pm.dist, bracketed, nb)
@@ -449,7 +449,7 @@ class Motion:
             if nxt is None:
                 return self._beside_parent(pp, nb)
             tx, ty = turn((nxt[0] - here[0], nxt[1] - here[1]), -self.theta)
-            return beside_gap(pp, (pp[0] + tx, pp[1] + ty), self.opts.beside)
+            return self._beside(pp, (pp[0] + tx, pp[1] + ty))
         # a few slots on from my parent, toward the robots I must hear to jump on, and
         # beside the shape on my side of it, not in the way of the robots on it
         hops = max(1, round(self.opts.seek / (self.opts.spacing * self.factor * self._stretch)))
@@ -459,7 +459,36 @@ class Motion:
             return self._beside_parent(pp, nb)
         ax, ay = turn((a[0] - here[0], a[1] - here[1]), -self.theta)
         bx, by = turn((b[0] - here[0], b[1] - here[1]), -self.theta)
-        return beside_gap((pp[0] + ax, pp[1] + ay), (pp[0] + bx, pp[1] + by), self.opts.beside)
+        return self._beside((pp[0] + ax, pp[1] + ay), (pp[0] + bx, pp[1] + by))
+
+    def _beside(self, a: Vec, b: Vec) -> Vec:
+        """``beside_gap``, but on a ring or a square on my side of the shape, not of the
+        edge: outside a corner of a square, the edges of the next side have me on their
+        inner side, and a waiting point beside them fell inside the square, across it from
+        me. Off the shape by less than half a spacing, the edge's side."""
+        found = self._side_and_centre()
+        if found is None:
+            return beside_gap(a, b, self.opts.beside)
+        side, c = found  # outside: away from the centre; inside: toward it
+        return beside_gap(a, b, self.opts.beside, c, toward=side < 0)
+
+    def _side_and_centre(self) -> tuple[float, Vec] | None:
+        """On a ring or a square: 1.0 if I am outside it, -1.0 inside, and its centre in my
+        own frame; None on it (within half a spacing), on other shapes, or not yet known."""
+        shape = self.opts.shape
+        if not closed(shape) or self.theta is None or self.to_min is None:
+            return None
+        if self.heading is None or self.count == 0:
+            return None
+        n, sp = self._shape_n, self.opts.spacing * self.factor
+        mx, my = self.to_min
+        off = outside(shape, n, sp, turn((-mx, -my), -self.heading))
+        if abs(off) <= sp / 2:
+            return None
+        c = centre(shape, n, sp)
+        assert c is not None
+        cx, cy = turn(c, self.heading)
+        return (1.0 if off > 0 else -1.0), turn((mx + cx, my + cy), -self.theta)
 
     def _beside_parent(self, pp: Vec, nb: dict[int, Vec]) -> Vec:
         """A branch robot waits beside its parent, off the local line of the path, so that

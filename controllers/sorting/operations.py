@@ -23,7 +23,7 @@ from controllers.messages import (
 )
 from controllers.readings import Readings, Vec
 from controllers.shapes import closed
-from controllers.sorting.detour import DETOUR_ROUNDS, ROPE_AFTER, ROPE_GAIN
+from controllers.sorting.detour import DETOUR_ROUNDS, FOLD_AFTER, ROPE_AFTER, ROPE_GAIN
 
 # a jump back (``_back``) skips at least this many places of the path (hops to the min,
 # ``dist``); nearer, the paper's navigation to the parent's parent does. Of 5 and 10, 10
@@ -31,6 +31,10 @@ from controllers.sorting.detour import DETOUR_ROUNDS, ROPE_AFTER, ROPE_GAIN
 # 123 and 125 of 132 runs: ring-120, square-80, ring-150, square-100/150/200 at seeds
 # 0-11, the rings and squares of ``scenarios/shapes/checks`` at seeds 4-7)
 BACK_HOPS = 10
+
+# a path robot whose parent has stood more than this many spacings from it for
+# ``FOLD_AFTER`` rounds looks for a short cut to the path below (``_shortcut``)
+SHORTCUT_FAR = 6.0
 
 
 @dataclass(slots=True)
@@ -157,6 +161,8 @@ class Operations:
             return [(JUMP, target)] if target is not None else []
         if self.slots and strict:
             target = self._reattach(msgs, rd)
+            if target is None:
+                target = self._shortcut(msgs, rd)
             if target is not None:
                 return [(REATTACH, target)]
             target = self._jump(msgs, rd, pm)
@@ -267,7 +273,9 @@ class Operations:
             return False
         if not self._in_reach(m.sn, rd):
             return False
-        if m.request_op == REATTACH:  # the asker is a leaf: it cannot be above me
+        # the asker is a leaf, or a path robot below me taking a short cut (``_shortcut``):
+        # it cannot be above me
+        if m.request_op == REATTACH:
             return True
         if m.request_op in SIBLING_OPS:
             return self.parent != NONE and m.parent == self.parent
@@ -461,6 +469,53 @@ class Operations:
             if best is None or d < best[0]:
                 best = (d, sn)
         return best[1] if best is not None else None
+
+    def _shortcut(self, msgs: dict[int, Message], rd: Readings) -> int | None:
+        """On a ring or a square: a path robot below mine, nearer me than half my parent's
+        distance and at least two places back, to take as parent; None: none.
+
+        A path can wrap round the shape: in square-80 seed 1 (with waiting points on the
+        robot's side of the shape) ranks 51 to 53 hung round the whole square, outside
+        it, 16 to 20 apart, while ranks 50 and 54 stood 4.8 apart. None of the three can
+        fold (its path neighbours are out of each other's reach), nor shorten the rope (its
+        midpoint is inside the square). After my parent has stood ``SHORTCUT_FAR`` spacings
+        off for ``FOLD_AFTER`` rounds, I take the robot back along the path instead, and
+        the wrapped loop leaves the path at once, to be inserted again as branch robots.
+        Only a path robot below my key, that as far as I can tell is not below me, is a
+        short cut: it is my ancestor, and taking it closes no cycle."""
+        whole = self.count > 0 and self.length >= self.count  # nobody left to insert
+        if not (self.shaped and closed(self.opts.shape) and self.on_path and whole):
+            self._far_since = -1
+            return None
+        pp = rd.neighbours.get(self.parent) if self.parent != NONE else None
+        far = math.hypot(*pp) if pp is not None else 0.0
+        if far <= SHORTCUT_FAR * self.opts.spacing:
+            self._far_since = -1
+            return None
+        if self._far_since < 0 or self._far_parent != self.parent:
+            self._far_since, self._far_parent = self.round, self.parent
+        if self.round - self._far_since < FOLD_AFTER:
+            return None
+        if self.round - self._accepted_at <= self.opts.jump_lock:
+            return None
+        best: tuple[int, int] | None = None
+        for sn, m in msgs.items():
+            if (
+                sn == self.parent
+                or not (m.go and m.root == self.root)
+                or m.stale
+                or m.requesting
+                or not m.on_path
+                or not m.key < self.key
+                or m.dist >= self.dist - 1
+                or not self._in_reach(sn, rd)
+                or math.hypot(*rd.neighbours[sn]) >= far / 2
+                or self.sn in self._ancestors(m.parent)
+            ):
+                continue
+            if best is None or (m.dist, -sn) > best:  # the nearest place back; ties by sn
+                best = (m.dist, -sn)
+        return -best[1] if best is not None else None
 
 
 def _behind(top: Key | None, key: Key) -> bool:
