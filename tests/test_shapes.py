@@ -230,7 +230,7 @@ def test_a_ring_whose_path_hangs_across_it_still_forms():
 def test_a_ring_whose_upper_ranks_hang_round_it_on_a_taut_rope_still_forms(seed):
     """Ring of 150, seeds 4 and 8: the path's last robots hung round the ring, inside and
     outside it in turn, every edge at full length, so that no robot could fold; at round
-    1,500 they were still 40-53 from their slots. A robot stuck on such a rope now goes to
+    1,500 they were still 39-53 from their slots. A robot stuck on such a rope now goes to
     the midpoint of its path neighbours (``detour._taut``) until it can fold."""
     sim, res = _run("ring", 150, seed, 1500)
     assert _best_fit_error("ring", _by_key(sim)) <= 0.5

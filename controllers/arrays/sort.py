@@ -614,6 +614,14 @@ def back(me, L, H, ht, S, P, pi: int) -> int:
 
 
 @njit(cache=True)
+def switchable(me, m, mep: int) -> bool:
+    """``_switchable`` (and my epoch): a robot ``reattach`` or ``shortcut`` may take."""
+    if m.epoch != mep or m.sn == me.parent:
+        return False
+    return m.go and my_root(me, m) and not m.stale and not m.requesting
+
+
+@njit(cache=True)
 def reattach(me, L, H, ht, S, P, mep: int) -> int:
     """``_reattach``: the max that holds its parent back (on the line), a robot leaving the
     path, or a branch robot tied to its parent across a ring or a square, takes the
@@ -644,9 +652,7 @@ def reattach(me, L, H, ht, S, P, mep: int) -> int:
     best_d, best_sn = np.inf, NONE
     for i in range(me.nheard):
         m = L[H[i].at]
-        if m.epoch != mep or m.sn == me.parent:
-            continue
-        if not (m.go and my_root(me, m)) or m.stale or m.requesting or m.parent == NONE:
+        if not switchable(me, m, mep) or m.parent == NONE:
             continue
         if leaving and ((m.key_v == m.gmax_v and m.sn == m.gmax_s) or m.leaving):
             continue
@@ -688,9 +694,7 @@ def shortcut(me, L, H, ht, S, P, mep: int) -> int:
     best_d, best_sn = -1, NONE
     for i in range(me.nheard):
         m = L[H[i].at]
-        if m.epoch != mep or m.sn == me.parent:
-            continue
-        if not (m.go and my_root(me, m)) or m.stale or m.requesting or not m.on_path:
+        if not switchable(me, m, mep) or not m.on_path:
             continue
         if not key_lt(m.key_v, m.sn, me.key_v, me.sn) or m.dist >= me.dist - 1:
             continue

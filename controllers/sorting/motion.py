@@ -344,20 +344,14 @@ class Motion:
         through the shape's inside while I am outside it, or out of it while I am inside.
         The robots on the shape are in the way, however near the other is by radio: a
         robot that takes it as parent can only wait, tied across the shape."""
-        shape = self.opts.shape
-        if not closed(shape) or self.theta is None or self.to_min is None:
+        me = self._off(ZERO)
+        if me is None:
             return False
-        if self.heading is None or self.count == 0:
-            return False
-        n, sp = self._shape_n, self.opts.spacing * self.factor
-        mx, my = self.to_min
 
         def off(t: float) -> float:  # how far outside the shape the point t of the way is
-            wx, wy = turn((rel[0] * t, rel[1] * t), self.theta)
-            return outside(shape, n, sp, turn((wx - mx, wy - my), -self.heading))
+            return self._off((rel[0] * t, rel[1] * t)) or 0.0
 
-        band = sp / 2
-        me = off(0.0)
+        band = self.opts.spacing * self.factor / 2
         if me < -band:
             return off(1.0) > band
         return me > band and any(off(t) < -band for t in (0.25, 0.5, 0.75))
@@ -472,22 +466,29 @@ class Motion:
         side, c = found  # outside: away from the centre; inside: toward it
         return beside_gap(a, b, self.opts.beside, c, toward=side < 0)
 
-    def _side_and_centre(self) -> tuple[float, Vec] | None:
-        """On a ring or a square: 1.0 if I am outside it, -1.0 inside, and its centre in my
-        own frame; None on it (within half a spacing), on other shapes, or not yet known."""
+    def _off(self, rel: Vec) -> float | None:
+        """How far outside a ring or a square the point ``rel`` (own frame) lies, negative
+        inside; None on other shapes or before I know where the shape is."""
         shape = self.opts.shape
         if not closed(shape) or self.theta is None or self.to_min is None:
             return None
         if self.heading is None or self.count == 0:
             return None
-        n, sp = self._shape_n, self.opts.spacing * self.factor
+        wx, wy = turn(rel, self.theta)
         mx, my = self.to_min
-        off = outside(shape, n, sp, turn((-mx, -my), -self.heading))
-        if abs(off) <= sp / 2:
+        sp = self.opts.spacing * self.factor
+        return outside(shape, self._shape_n, sp, turn((wx - mx, wy - my), -self.heading))
+
+    def _side_and_centre(self) -> tuple[float, Vec] | None:
+        """On a ring or a square: 1.0 if I am outside it, -1.0 inside, and its centre in my
+        own frame; None on it (within half a spacing), on other shapes, or not yet known."""
+        off = self._off(ZERO)
+        sp = self.opts.spacing * self.factor
+        c = centre(self.opts.shape, self._shape_n, sp)
+        if off is None or c is None or abs(off) <= sp / 2:
             return None
-        c = centre(shape, n, sp)
-        assert c is not None
         cx, cy = turn(c, self.heading)
+        mx, my = self.to_min
         return (1.0 if off > 0 else -1.0), turn((mx + cx, my + cy), -self.theta)
 
     def _beside_parent(self, pp: Vec, nb: dict[int, Vec]) -> Vec:

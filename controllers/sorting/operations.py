@@ -451,10 +451,7 @@ class Operations:
         best: tuple[float, int] | None = None
         for sn, m in msgs.items():
             if (
-                sn == self.parent
-                or not (m.go and m.root == self.root)
-                or m.stale
-                or m.requesting
+                not self._switchable(sn, m)
                 or m.parent == NONE
                 or (leaving and (m.key == m.gmax or m.leaving))  # the max holds still
                 or not self._in_reach(sn, rd)
@@ -469,6 +466,13 @@ class Operations:
             if best is None or d < best[0]:
                 best = (d, sn)
         return best[1] if best is not None else None
+
+    def _switchable(self, sn: int, m: Message) -> bool:
+        """A robot that ``_reattach`` or ``_shortcut`` may take as parent: not my parent,
+        in my tree and going, its word fresh, and not asking anyone itself."""
+        return (
+            sn != self.parent and m.go and m.root == self.root and not m.stale and not m.requesting
+        )
 
     def _shortcut(self, msgs: dict[int, Message], rd: Readings) -> int | None:
         """On a ring or a square: a path robot below mine, nearer me than half my parent's
@@ -501,10 +505,7 @@ class Operations:
         best: tuple[int, int] | None = None
         for sn, m in msgs.items():
             if (
-                sn == self.parent
-                or not (m.go and m.root == self.root)
-                or m.stale
-                or m.requesting
+                not self._switchable(sn, m)
                 or not m.on_path
                 or not m.key < self.key
                 or m.dist >= self.dist - 1
