@@ -19,6 +19,7 @@ from controllers.readings import Readings, Segment, Vec
 _SAMPLE = 0.2  # spacing of points along a sensed boundary segment
 _EPS = 1e-9
 _TIE = 1e-9  # angles this close to the reference bearing are on it (mirror symmetry)
+FREEST_STEPS = 32  # headings tried on each side of the goal by a jammed robot with no gap
 
 
 @dataclass(frozen=True, slots=True)
@@ -117,12 +118,21 @@ class FollowTheGap:
     beta: float = 1.0
     fov_deg: float = 180.0
     margin: float = 0.1
+    freest: bool = False  # with no gap, take the heading with the longest safe step
 
     @property
     def escape(self) -> FollowTheGap:
         """The same filter looking all around and following the gap alone: a jammed robot
         backs into open space instead of waiting for a way toward its goal."""
         return FollowTheGap(alpha=1.0, beta=0.0, fov_deg=360.0, margin=self.margin)
+
+    @property
+    def escape_free(self) -> FollowTheGap:
+        """``escape``, and with no gap all around, the heading with the longest safe step
+        (slots rule, shapes). A robot pressed, at the margin, between two neighbours a little less
+        than a disc apart sees every bearing blocked, since a neighbour at the margin
+        blocks a half-plane of bearings; yet it can slide out sideways, a step at a time."""
+        return FollowTheGap(alpha=1.0, beta=0.0, fov_deg=360.0, margin=self.margin, freest=True)
 
     def straight(self, step: Vec, readings: Readings, params: RobotParams) -> Filtered:
         """The straight step, cut to the part of it that is safe. Near its goal between
@@ -172,7 +182,7 @@ class FollowTheGap:
         ]
         gap = _widest_gap(intervals, half_fov, reach)
         if gap is None:
-            return Filtered((0.0, 0.0), waited=True)
+            return self._none(goal, length, obstacles)
         a1, d1, a2, d2 = gap
         # 4-5. gap centre, blended with the goal bearing (0 here) by alpha / d_min and beta
         phi_gap = gap_centre(a1, d1, a2, d2)
@@ -187,8 +197,29 @@ class FollowTheGap:
             heading = goal + phi_gap
             safe = max_safe_length(heading, length, obstacles)
             if safe <= 1e-6:
-                return Filtered((0.0, 0.0), waited=True)
+                return self._none(goal, length, obstacles)
         return Filtered((safe * math.cos(heading), safe * math.sin(heading)))
+
+    def _none(self, goal: float, length: float, obstacles: list[Obstacle]) -> Filtered:
+        """No gap to follow: wait, or (``freest``) take the longest safe step."""
+        if self.freest:
+            return _freest_step(goal, length, obstacles)
+        return Filtered((0.0, 0.0), waited=True)
+
+
+def _freest_step(goal: float, length: float, obstacles: list[Obstacle]) -> Filtered:
+    """The heading with the longest safe step, tried every pi / FREEST_STEPS from the goal
+    bearing outward, nearer first on a tie; none at all: wait."""
+    best_h, best = goal, max_safe_length(goal, length, obstacles)
+    for k in range(1, FREEST_STEPS + 1):
+        for sign in (1.0, -1.0):
+            h = goal + sign * k * math.pi / FREEST_STEPS
+            safe = max_safe_length(h, length, obstacles)
+            if safe > best + _EPS:
+                best_h, best = h, safe
+    if best <= 1e-3:
+        return Filtered((0.0, 0.0), waited=True)
+    return Filtered((best * math.cos(best_h), best * math.sin(best_h)))
 
 
 def _widest_gap(

@@ -40,7 +40,11 @@ class Robot:
         self.brain = SortingController(sn, value, params, rng)
         self.avoid = make_filter(avoidance) if isinstance(avoidance, str) else avoidance
         # a filter that can also get a robot out of a jam (see ``escape``)
-        self.escape = getattr(self.avoid, "escape", None)
+        # (under the slots rule on a shape, one that slides out from between two neighbours
+        # too; on the line it slowed the U traps and left one of 8 random Us unformed)
+        so = params.sorting
+        escape = "escape_free" if so.rule == "slots" and so.shape != "line" else "escape"
+        self.escape = getattr(self.avoid, escape, None)
         # and one that can creep straight into a tight place (slots rule, see ``CREEP``)
         self.creep = getattr(self.avoid, "straight", None)
         # and one that wants the step finally taken, as its odometry (ORCA)

@@ -181,10 +181,18 @@ def test_a_ring_whose_robots_jump_back_agrees():
     _agree(Simulation(s, engine="objects"), Simulation(s, engine="arrays"), rounds=200)
 
 
-def test_a_shape_that_loses_its_min_agrees():
-    # a new root keeps the heading of the shape the swarm has been building
-    s = _shape("square", 30, 2, events=[{"round": 150, "remove_rank": [0]}])
-    _agree(Simulation(s, engine="objects"), Simulation(s, engine="arrays"), rounds=500)
+@pytest.mark.parametrize(
+    "shape, seed, lost, rounds",
+    [
+        ("square", 2, 150, 500),
+        ("ring", 0, 60, 400),  # the new root walks 4.4 to where the min was, over 9 rounds
+    ],
+)
+def test_a_shape_that_loses_its_min_agrees(shape, seed, lost, rounds):
+    # a new root keeps the heading of the shape the swarm has been building, and walks to
+    # where the lost min was
+    s = _shape(shape, 30, seed, events=[{"round": lost, "remove_rank": [0]}])
+    _agree(Simulation(s, engine="objects"), Simulation(s, engine="arrays"), rounds=rounds)
 
 
 def test_asking_the_arrays_for_orca_is_bad_input(capsys):

@@ -41,18 +41,28 @@ steps = st.tuples(st.floats(-1, 1, allow_nan=False), st.floats(-1, 1, allow_nan=
 
 
 @settings(max_examples=400, deadline=None)
-@given(ds=scenes, ws=walls, step=steps, escape=st.booleans())
+@given(ds=scenes, ws=walls, step=steps, escape=st.sampled_from(["", "escape", "escape_free"]))
 def test_follow_the_gap_takes_the_same_step(ds, ws, step, escape):
     discs = np.array(ds, dtype=float).reshape(-1, 2)
     segs = np.array(ws, dtype=float).reshape(-1, 4)
     rd = Readings({}, discs, tuple(Segment((a, b), (c, d)) for a, b, c, d in ws))
     f = FollowTheGap()
-    f = f.escape if escape else f
+    f = getattr(f, escape) if escape else f
     want = f(step, rd, P)
     hw = P.hardware
     obs = obstacles(discs, segs, hw.radius, hw.sense_range, f.margin)
-    got = follow_the_gap(*step, obs, f.alpha, f.beta, f.fov_deg, hw.sense_range)
+    got = follow_the_gap(*step, obs, f.alpha, f.beta, f.fov_deg, hw.sense_range, f.freest)
     assert (got[0], got[1]) == want.step and got[2] == want.waited
+
+
+def test_a_robot_pinned_between_two_neighbours_slides_out_the_same_way_on_both():
+    # the case in test_fgm: every bearing blocked, a sideways step still safe
+    discs = np.array([[0.05, -1.1], [0.08, 1.1], [-1.0, -0.9]])
+    f = FollowTheGap().escape_free
+    want = f((0.3, 1.0), Readings({}, discs), P)
+    obs = obstacles(discs, np.zeros((0, 4)), P.hardware.radius, P.hardware.sense_range, f.margin)
+    got = follow_the_gap(0.3, 1.0, obs, f.alpha, f.beta, f.fov_deg, P.hardware.sense_range, True)
+    assert (got[0], got[1]) == want.step != (0.0, 0.0) and not got[2]
 
 
 keep = st.lists(st.tuples(coord, coord, st.floats(0, 3)), max_size=4)

@@ -104,6 +104,34 @@ def test_no_gap_gives_zero_step_and_a_wait():
     assert f.step == (0.0, 0.0) and f.waited
 
 
+def test_a_robot_pressed_between_two_neighbours_slides_out_when_jammed():
+    # two neighbours at the margin, a little less than a disc's room apart, and a third
+    # behind: every bearing is blocked (a neighbour at the margin blocks a half-plane of
+    # them), so the escape waits for ever; the slots rule's escape on a shape steps out
+    # sideways, away from both, and stays clear of all three at every moment of the step
+    ds = [(0.05, -1.1), (0.08, 1.1), (-1.0, -0.9)]
+    assert all(math.hypot(*d) >= R for d in ds)
+    goal = (0.3, 1.0)
+    stuck = FGM.escape(goal, _readings(ds), P)
+    assert stuck.step == (0.0, 0.0) and stuck.waited
+    free = FGM.escape_free(goal, _readings(ds), P)
+    assert math.hypot(*free.step) > 0.05 and not free.waited
+    assert not _enters(free.step, ds)
+    after = [math.hypot(x - free.step[0], y - free.step[1]) for x, y in ds[:2]]
+    assert min(after) > min(math.hypot(*d) for d in ds[:2])  # farther from both
+    ring = [(R * math.cos(a), R * math.sin(a)) for a in np.linspace(0, 2 * math.pi, 12, False)]
+    assert FGM.escape_free((1.0, 0.0), _readings(ring), P).step == (0.0, 0.0)  # no way out
+
+
+@settings(max_examples=300, deadline=None)
+@given(ds=discs, step=steps)
+def test_the_freest_step_never_enters_an_inflated_disc(ds, step):
+    ds = [d for d in ds if math.hypot(*d) >= R]
+    out = FGM.escape_free(step, _readings(ds), P).step
+    assert not _enters(out, [d for d in ds if math.hypot(*d) <= P.hardware.sense_range])
+    assert math.hypot(*out) <= math.hypot(*step) + 1e-9
+
+
 def test_blocked_goal_is_passed_on_the_side_of_the_wider_gap():
     # a disc straight ahead and one to the left: the robot turns right (negative angle)
     f = FGM((1.0, 0.0), _readings([(1.5, 0.0), (1.0, 1.4)]), P)

@@ -92,8 +92,11 @@ def _best_fit_error(shape: str, p: np.ndarray) -> float:
     return best
 
 
-def _run(shape: str, n: int, seed: int, max_rounds: int) -> tuple[Simulation, object]:
-    """A random swarm of ``n`` at the paper's density run until its shape forms."""
+def _run(
+    shape: str, n: int, seed: int, max_rounds: int, **extra: object
+) -> tuple[Simulation, object]:
+    """A random swarm of ``n`` at the paper's density run until its shape forms; ``extra``:
+    more scenario keys (a bus, obstacles, events)."""
     side = round(100 * math.sqrt(n / 60), 1)
     s = sc.from_dict(
         {
@@ -102,6 +105,7 @@ def _run(shape: str, n: int, seed: int, max_rounds: int) -> tuple[Simulation, ob
             "robots": {"count": n},
             "formation": {"shape": shape},
             "stop": {"until": "line", "max_rounds": max_rounds},
+            **extra,
         }
     )
     sim = Simulation(s)
@@ -246,6 +250,42 @@ def test_a_square_whose_branch_robot_is_stuck_at_a_corner_still_forms(n, seed):
     the square leaves it at once (``operations._shortcut``)."""
     sim, res = _run("square", n, seed, 1500)
     assert _best_fit_error("square", _by_key(sim)) <= 0.5
+    assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
+
+
+def test_a_robot_pressed_into_the_corner_of_a_square_gets_out():
+    """Square of 140 round a disc, seed 0: a robot on its way round the outside of a
+    corner squeezed in between the two robots at the corner, at the margin from both,
+    and stood there from round 230 to 4,000, its place on the next side empty: every
+    bearing was blocked (``fgm``). Jammed, it now takes the longest safe step there is,
+    sideways out of the pinch (``FollowTheGap.escape_free``)."""
+    disc = [{"circle": {"center": [120, 30], "radius": 7}}]
+    sim, res = _run("square", 140, 0, 800, obstacles=disc)
+    assert _best_fit_error("square", _by_key(sim)) <= 0.5
+    assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
+
+
+def test_a_ring_on_a_bus_that_drops_and_delays_keeps_its_count():
+    """Ring of 130 on a bus that drops a quarter of its messages and delays the rest a
+    round, seed 0: as the path became whole, its root counted 192 robots for 150 rounds
+    (a robot that moves up its chain is counted by its new ancestors before its old ones
+    drop it, a hop at a time), and took it: every robot went for a ring of 192, and the
+    ring formed at round 3,148. A larger count now waits in proportion to its size
+    (``trees._settle``); the ring forms by round 900."""
+    sim, res = _run("ring", 130, 0, 900, bus={"drop": 0.25, "delay": 1})
+    assert _best_fit_error("ring", _by_key(sim)) <= 0.5
+    assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
+
+
+def test_a_ring_that_loses_its_min_next_to_a_wall_forms_inside_the_world():
+    """Ring of 100, seed 7, its min removed at round 150 while the robot ranked 1 stood 15
+    from it: the new root anchored the ring where it stood, and part of that ring lay
+    beyond the world's wall (10 inversions at round 4,000). A new root now walks to where
+    the lost min was first (``motion._to_old_anchor``), where the ring was placed to fit."""
+    lose = [{"round": 150, "remove_rank": [0]}]
+    sim, res = _run("ring", 100, 7, 1200, events=lose)
+    p = _by_key(sim)
+    assert len(p) == 99 and _best_fit_error("ring", p) <= 0.5
     assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
 
 

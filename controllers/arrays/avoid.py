@@ -9,6 +9,7 @@ import numpy as np
 from numba import njit
 
 from controllers.arrays.pymath import hypot
+from controllers.fgm import FREEST_STEPS
 
 _SAMPLE = 0.2
 _EPS = 1e-9
@@ -154,6 +155,7 @@ def follow_the_gap(
     beta: float,
     fov_deg: float,
     reach: float,
+    freest: bool = False,
 ):
     """``FollowTheGap.__call__``: (step x, step y, waited)."""
     length = hypot(gx, gy)
@@ -179,7 +181,7 @@ def follow_the_gap(
             k += 1
     found, a1, d1, a2, d2 = _widest_gap(iv[:k], half_fov, reach)
     if not found:
-        return 0.0, 0.0, True
+        return _freest(goal, length, obs) if freest else (0.0, 0.0, True)
     phi_gap = gap_centre(a1, d1, a2, d2)
     nearest = math.inf
     for i in range(len(obs)):
@@ -195,8 +197,23 @@ def follow_the_gap(
         heading = goal + phi_gap
         safe = max_safe_length(heading, length, obs)
         if safe <= 1e-6:
-            return 0.0, 0.0, True
+            return _freest(goal, length, obs) if freest else (0.0, 0.0, True)
     return safe * math.cos(heading), safe * math.sin(heading), False
+
+
+@njit(cache=True)
+def _freest(goal: float, length: float, obs: np.ndarray):
+    """``fgm._freest``: (step x, step y, waited)."""
+    best_h, best = goal, max_safe_length(goal, length, obs)
+    for k in range(1, FREEST_STEPS + 1):
+        for sign in (1.0, -1.0):
+            h = goal + sign * k * math.pi / FREEST_STEPS
+            safe = max_safe_length(h, length, obs)
+            if safe > best + _EPS:
+                best_h, best = h, safe
+    if best <= 1e-3:
+        return 0.0, 0.0, True
+    return best * math.cos(best_h), best * math.sin(best_h), False
 
 
 @njit(cache=True)

@@ -226,6 +226,14 @@ STATE = np.dtype(
         ("heading", np.float64),
         ("has_kept", np.bool_),
         ("kept_heading", np.float64),
+        ("has_last", np.bool_),
+        ("last_x", np.float64),
+        ("last_y", np.float64),
+        ("has_anchor", np.bool_),
+        ("anchor_x", np.float64),
+        ("anchor_y", np.float64),
+        ("anchor_best", np.float64),
+        ("anchor_wait", np.int32),
         ("size_since", np.int32),
         ("factor", np.float64),
         ("closing", np.int32),
@@ -380,6 +388,8 @@ OPTIONAL = {
     "_goal_est": ("has_est", ("est_x", "est_y")),
     "heading": ("has_heading", ("heading",)),
     "kept_heading": ("has_kept", ("kept_heading",)),
+    "last_min": ("has_last", ("last_x", "last_y")),
+    "kept_anchor": ("has_anchor", ("anchor_x", "anchor_y")),
     "top": ("has_top", ("top_v", "top_s")),
 }
 

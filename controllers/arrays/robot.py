@@ -192,7 +192,7 @@ def _avoid(gx: float, gy: float, obs, P, escape: bool):
     if not P.fgm:
         return gx, gy, False
     if escape:
-        return follow_the_gap(gx, gy, obs, 1.0, 0.0, 360.0, P.sense_range)
+        return follow_the_gap(gx, gy, obs, 1.0, 0.0, 360.0, P.sense_range, P.shaped)
     return follow_the_gap(gx, gy, obs, P.alpha, P.beta, P.fov_deg, P.sense_range)
 
 
@@ -332,6 +332,10 @@ def _moved(me, L, H, ht, S, P, sx: float, sy: float) -> None:
         S[j].x, S[j].y = S[j].x - sx, S[j].y - sy
     if me.has_est:
         me.est_x, me.est_y = me.est_x - sx, me.est_y - sy
+    if me.has_last:
+        me.last_x, me.last_y = me.last_x - sx, me.last_y - sy
+    if me.has_anchor:
+        me.anchor_x, me.anchor_y = me.anchor_x - sx, me.anchor_y - sy
     if P.slots and me.has_theta:
         wx, wy = slots.turn(sx, sy, me.theta)
         if me.has_min:

@@ -30,6 +30,8 @@ from controllers.arrays.shapes import (
 from controllers.arrays.sort import NONE, find, fresh, is_tugger, key_lt, my_root, seen_at
 from controllers.sorting.detour import DETOUR_DONE, FOLD_AFTER
 from controllers.sorting.motion import (
+    ANCHOR_NEAR,
+    ANCHOR_PATIENCE,
     FOLLOW_GIVE,
     GO_HOLD,
     LANE_SEARCH,
@@ -228,6 +230,9 @@ def chain(me, L, H, ht, S, P) -> None:
                 j = seen_at(me, S, H[a].sn)
                 ex, ey = turn(S[j].x, S[j].y, me.theta)
                 me.has_min, me.min_x, me.min_y = True, ex + L[H[a].at].min_x, ey + L[H[a].at].min_y
+    if P.shaped and me.has_min and me.has_theta:
+        me.has_last = True
+        me.last_x, me.last_y = turn(me.min_x, me.min_y, -me.theta)
     me.has_max, me.length = False, 0
     if me.key_v == me.gmax_v and me.sn == me.gmax_s:
         me.has_max, me.max_x, me.max_y, me.length = True, 0.0, 0.0, me.dist + 1
@@ -627,6 +632,10 @@ def motion(me, L, H, ht, S, P, mep: int, walls):
         )
     if me.round - me.go_round < GO_HOLD:
         return 0.0, 0.0, keep, kept
+    if anchored(me, P) and me.has_anchor and me.parent == NONE:
+        found, gx, gy = to_old_anchor(me, P)
+        if found:
+            return gx, gy, keep, kept
     if anchored(me, P):
         return 0.0, 0.0, keep, kept  # the min and the max hold still
     jp = seen_at(me, S, me.parent)
@@ -667,6 +676,24 @@ def motion(me, L, H, ht, S, P, mep: int, walls):
     if norm > P.speed:
         gx, gy = gx / norm * P.speed, gy / norm * P.speed
     return gx, gy, keep, kept
+
+
+@njit(cache=True)
+def to_old_anchor(me, P):
+    """``_to_old_anchor``: (walking, step x, step y)."""
+    gx, gy = me.anchor_x, me.anchor_y
+    d = hypot(gx, gy)
+    if d < me.anchor_best - ANCHOR_NEAR / 10:
+        me.anchor_best, me.anchor_wait = d, 0
+    else:
+        me.anchor_wait += 1
+    if d <= ANCHOR_NEAR or me.anchor_wait >= ANCHOR_PATIENCE:
+        me.has_anchor = False
+        return False, 0.0, 0.0
+    me.aim_x, me.aim_y = gx, gy
+    if d > P.speed:
+        gx, gy = gx / d * P.speed, gy / d * P.speed
+    return True, gx, gy
 
 
 @njit(cache=True)

@@ -11,6 +11,8 @@ the round (``SortingController.step``).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -24,7 +26,14 @@ from controllers.sorting.detour import (
     ROPE_GAIN,
 )
 from controllers.sorting.operations import BACK_HOPS, SHORTCUT_FAR
-from controllers.sorting.trees import COUNT_DROP, COUNT_SETTLE, STRAY, STRAY_STUCK, STRAY_WORD
+from controllers.sorting.trees import (
+    COUNT_DROP,
+    COUNT_RISE,
+    COUNT_SETTLE,
+    STRAY,
+    STRAY_STUCK,
+    STRAY_WORD,
+)
 
 NONE = -1
 INSERT, DELETE, NAV_MIN, NAV_MAX, JUMP, REATTACH = 1, 2, 3, 4, 5, 6
@@ -192,6 +201,10 @@ def restart(me, P, epoch: int) -> None:
         # the shape's heading in my own frame: should I be the new root, the shape keeps
         # its orientation
         me.has_kept, me.kept_heading = True, wrap(me.heading - me.theta)
+    if me.has_last:
+        # and its anchor: a new root goes there (``slots.to_old_anchor``)
+        me.has_anchor, me.anchor_x, me.anchor_y = True, me.last_x, me.last_y
+        me.anchor_best, me.anchor_wait = math.inf, 0
     me.count, me.has_heading = 0, False
     me.pinned = me.roped = me.leaving = me.detour = 0
     me.sight, me.sight_wait = P.line_of_sight, 0
@@ -376,6 +389,16 @@ def elect(me, L, H, ht, S, P, mep: int) -> None:
 
 # ----------------------------------------------------------- feedback tree
 @njit(cache=True)
+def count_settle(size: int, count: int) -> int:
+    """``trees._settle``."""
+    if count == 0:
+        return COUNT_SETTLE
+    if size > count:
+        return COUNT_SETTLE + COUNT_RISE * size
+    return COUNT_DROP
+
+
+@njit(cache=True)
 def count_robots(me, L, H, ht, mep: int) -> None:
     """``_count``: robots in my subtree, the count copied down from the root (which takes
     a size that stood still long enough), and the word of strays (path robots far from
@@ -396,7 +419,7 @@ def count_robots(me, L, H, ht, mep: int) -> None:
     if size != me.size:
         me.size, me.size_since = size, me.round
     if me.parent == NONE:
-        settle = COUNT_SETTLE if me.size > me.count else COUNT_DROP
+        settle = count_settle(me.size, me.count)
         if me.round - me.size_since >= settle:
             me.count = me.size
     else:

@@ -138,6 +138,10 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.count = 0
         self.heading: float | None = None
         self.kept_heading: float | None = None  # the shape's, in my frame, from before a fault
+        self.last_min: Vec | None = None  # where I last knew the min to be (own frame, shapes)
+        self.kept_anchor: Vec | None = None  # and where it was, should I be the new root
+        self.anchor_best = math.inf  # the nearest the new root has got to it
+        self.anchor_wait = 0  # rounds it has got no nearer
         self._size_since = 0  # the round the root's subtree size last changed
         self.factor = 1.0  # on the shape's spacing this round (trees.close_up)
         self.closing = 0  # rounds since the path came to hold every robot (0: it does not)
@@ -178,6 +182,10 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self._seen = {sn: (x - sx, y - sy, t) for sn, (x, y, t) in self._seen.items()}
         if self._goal_est is not None:
             self._goal_est = (self._goal_est[0] - sx, self._goal_est[1] - sy)
+        if self.last_min is not None:
+            self.last_min = (self.last_min[0] - sx, self.last_min[1] - sy)
+        if self.kept_anchor is not None:
+            self.kept_anchor = (self.kept_anchor[0] - sx, self.kept_anchor[1] - sy)
         if self.slots and self.theta is not None:
             wx, wy = turn(step, self.theta)
             if self.to_min is not None:

@@ -20,6 +20,8 @@ FOLLOW_GIVE = 2.0  # room a robot leaves on its edge to a neighbour that follows
 TUG_MEMORY = 20  # rounds a robot tugged from behind a wall goes on after the tug was heard
 TUG_PATIENCE = 8  # rounds standing still behind a tugger before I go my own way (shapes)
 UNTUGGED = 60  # and for how long
+ANCHOR_NEAR = 0.05  # a new root this near where the lost min was is there (shapes)
+ANCHOR_PATIENCE = 200  # rounds it gets no nearer before it holds still where it is
 LANE_SEARCH = 40  # slots either side of its own that a robot in a lane looks for the nearest
 
 
@@ -49,6 +51,10 @@ class Motion:
             # a robot that chose me as parent while my go was on its way to it is my child
             # before its message says so, over a slow bus: hold still until I hear it
             return (0.0, 0.0), keep
+        if self.anchored and self.kept_anchor is not None and self.parent == NONE:
+            goal = self._to_old_anchor()
+            if goal is not None:
+                return goal, keep
         if self.anchored:  # the min and the max hold still (SPEC §4.3), tugged or not
             return (0.0, 0.0), keep
         pp = nb.get(self.parent)
@@ -86,6 +92,26 @@ class Motion:
         if n > self.hw.speed:
             gx, gy = gx / n * self.hw.speed, gy / n * self.hw.speed
         return (gx, gy), keep
+
+    def _to_old_anchor(self) -> Vec | None:
+        """A root elected after its shape lost the min walks to where the min was, then
+        holds still: the shape was placed to fit the world from there, and hung from
+        wherever the new root stood, part of it could lie beyond a wall (ring-100 seed 7
+        lost its min while the robot ranked 1 stood 15 from it, and its ring left the
+        world). It gives up once it has got no nearer for ``ANCHOR_PATIENCE`` rounds."""
+        gx, gy = self.kept_anchor  # type: ignore[misc]
+        d = math.hypot(gx, gy)
+        if d < self.anchor_best - ANCHOR_NEAR / 10:
+            self.anchor_best, self.anchor_wait = d, 0
+        else:
+            self.anchor_wait += 1
+        if d <= ANCHOR_NEAR or self.anchor_wait >= ANCHOR_PATIENCE:
+            self.kept_anchor = None
+            return None
+        self.aim = (gx, gy)
+        if d > self.hw.speed:
+            gx, gy = gx / d * self.hw.speed, gy / d * self.hw.speed
+        return gx, gy
 
     def _cut_off(self, nb: dict[int, Vec], tree: set[int]) -> tuple[int, ...]:
         """Neighbours in reach that have heard nothing from the root for ``seq_margin``

@@ -24,6 +24,11 @@ class Recovery:
             # the shape's heading in my own frame: should I be the new root, the shape
             # keeps its orientation instead of turning toward wherever the max is now
             self.kept_heading = wrap(self.heading - self.theta)
+        if self.last_min is not None:
+            # and its anchor: a new root goes there, so that the shape stays where it was
+            # placed, inside the world, instead of hanging from wherever I am
+            self.kept_anchor = self.last_min
+            self.anchor_best, self.anchor_wait = math.inf, 0
         self.count, self.heading = 0, None
         self.children = []
         self.sub_max = self.gmax = self.key

@@ -14,12 +14,22 @@ from controllers.slots import ZERO, theta_from, turn
 
 COUNT_SETTLE = 10  # rounds the root's subtree size stands still before it is the count
 COUNT_DROP = 100  # rounds it stands still before a smaller size is the count
+COUNT_RISE = 3  # and rounds per robot before a larger size replaces a count already taken
 CLOSE_HOLD = 20  # rounds a whole path stays loose: the last robot in makes room for itself
 CLOSE_PACE = 0.5  # of a robot's speed: how fast the outermost slot moves as a shape closes
 STRAY = 2.0  # a path robot farther than this from its slot holds a spiral's closing up
 STRAY_WORD = 40  # rounds the word of a stray lives as it is passed up the path
 STRAY_STUCK = 60  # rounds a stray gets no nearer its slot before it stops holding it up
 CLOSE_PATIENCE = 600  # rounds in a row the closing waits for strays before it goes on
+
+
+def _settle(size: int, count: int) -> int:
+    """Rounds the root's size stands still before it is taken as the count."""
+    if count == 0:
+        return COUNT_SETTLE
+    if size > count:
+        return COUNT_SETTLE + COUNT_RISE * size
+    return COUNT_DROP
 
 
 def onward(closing: int) -> int:
@@ -113,11 +123,14 @@ class Trees:
         if size != self.size:
             self.size, self._size_since = size, self.round
         if self.parent == NONE:
-            # a size that stood still long enough is the count: soon if it is more (a new
-            # robot, or the first count), late if it is less, as a robot on its way from
-            # one parent to another can be missing from both for a while, and a count
-            # too low would close a spiral before its last robots are in
-            settle = COUNT_SETTLE if self.size > self.count else COUNT_DROP
+            # a size that stood still long enough is the count: soon if it is the first,
+            # late if it is less, as a robot on its way from one parent to another can be
+            # missing from both for a while, and a count too low would close a spiral
+            # before its last robots are in; and late if it is more than a count taken,
+            # in proportion to it, since a robot that moves up its chain is counted by
+            # its new ancestors before its old ones, hop by hop, drop it (ring-130 on a
+            # bus that drops a quarter and delays a round counted 192 for 150 rounds)
+            settle = _settle(self.size, self.count)
             if self.round - self._size_since >= settle:
                 self.count = self.size
         else:
@@ -256,6 +269,8 @@ class Trees:
                 if a.to_min is not None and th is not None:
                     ex, ey = turn(nb[a.sn], th)
                     self.to_min = (ex + a.to_min[0], ey + a.to_min[1])
+        if self.shaped and self.to_min is not None and th is not None:
+            self.last_min = turn(self.to_min, -th)
         self.to_max, self.length = None, 0
         if self.key == self.gmax:
             self.to_max, self.length = ZERO, self.dist + 1
