@@ -1,0 +1,14 @@
+# SPEC §10: a second set of shape checks, made after every rule before this set (see the
+# README's "A second set of checks"), at the paper's density (side 100 * sqrt(n / 60)).
+name: spiral-220-drop
+seed: 0
+world:
+  size: [191.5, 191.5]
+robots:
+  count: 220
+formation:
+  shape: spiral
+stop:
+  until: line
+  max_rounds: 4000
+bus: {drop: 0.15}

@@ -1,0 +1,13 @@
+# SPEC §10: a second set of shape checks, made after every rule before this set (see the
+# README's "A second set of checks"), at the paper's density (side 100 * sqrt(n / 60)).
+name: square-60
+seed: 0
+world:
+  size: [100.0, 100.0]
+robots:
+  count: 60
+formation:
+  shape: square
+stop:
+  until: line
+  max_rounds: 4000
