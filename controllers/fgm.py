@@ -10,7 +10,7 @@ against them the whole free distance may be used.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from controllers.filtered import Filtered
 from controllers.params import RobotParams
@@ -129,10 +129,10 @@ class FollowTheGap:
     @property
     def escape_free(self) -> FollowTheGap:
         """``escape``, and with no gap all around, the heading with the longest safe step
-        (slots rule, shapes). A robot pressed, at the margin, between two neighbours a little less
-        than a disc apart sees every bearing blocked, since a neighbour at the margin
-        blocks a half-plane of bearings; yet it can slide out sideways, a step at a time."""
-        return FollowTheGap(alpha=1.0, beta=0.0, fov_deg=360.0, margin=self.margin, freest=True)
+        (slots rule, shapes). A robot pressed, at the margin, between two neighbours a
+        little less than a disc apart sees every bearing blocked, since a neighbour at the
+        margin blocks a half-plane of bearings; yet it can slide out sideways."""
+        return replace(self.escape, freest=True)
 
     def straight(self, step: Vec, readings: Readings, params: RobotParams) -> Filtered:
         """The straight step, cut to the part of it that is safe. Near its goal between

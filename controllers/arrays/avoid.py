@@ -203,7 +203,7 @@ def follow_the_gap(
 
 @njit(cache=True)
 def _freest(goal: float, length: float, obs: np.ndarray):
-    """``fgm._freest``: (step x, step y, waited)."""
+    """``fgm._freest_step``: (step x, step y, waited)."""
     best_h, best = goal, max_safe_length(goal, length, obs)
     for k in range(1, FREEST_STEPS + 1):
         for sign in (1.0, -1.0):

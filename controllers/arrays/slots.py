@@ -632,7 +632,7 @@ def motion(me, L, H, ht, S, P, mep: int, walls):
         )
     if me.round - me.go_round < GO_HOLD:
         return 0.0, 0.0, keep, kept
-    if anchored(me, P) and me.has_anchor and me.parent == NONE:
+    if anchored(me, P) and me.has_anchor:  # on a shape: the root
         found, gx, gy = to_old_anchor(me, P)
         if found:
             return gx, gy, keep, kept

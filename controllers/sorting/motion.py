@@ -51,7 +51,7 @@ class Motion:
             # a robot that chose me as parent while my go was on its way to it is my child
             # before its message says so, over a slow bus: hold still until I hear it
             return (0.0, 0.0), keep
-        if self.anchored and self.kept_anchor is not None and self.parent == NONE:
+        if self.anchored and self.kept_anchor is not None:  # on a shape: the root
             goal = self._to_old_anchor()
             if goal is not None:
                 return goal, keep
