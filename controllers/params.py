@@ -19,6 +19,7 @@ class Hardware:
     speed: float = 1.0
     comm_range: float = 25.0
     sense_range: float = 5.0
+    noise: float = 0.0  # its sensor's noise, a relative position's std (its datasheet)
 
 
 @dataclass(frozen=True, slots=True)

@@ -91,7 +91,7 @@ class Simulation:
         layout = make_layout(s, place_rng, source)
         r = s.robots
         self.params = RobotParams(
-            Hardware(r.radius, r.speed, r.comm_range, r.sense_range),
+            Hardware(r.radius, r.speed, r.comm_range, r.sense_range, s.sensing.noise),
             SortingParams(
                 line_of_sight=s.line_of_sight,
                 goal_pairs=s.sorting.goal_pairs,

@@ -174,6 +174,14 @@ def test_shapes_agree(shape, n, seed, rounds):
     assert objects.result(0.0).line["formed"]
 
 
+def test_a_noisy_square_agrees():
+    # a noisy sensor: a slot is the mean of its readings near it (motion._noisy_goal)
+    s = _shape("square", 30, 1, sensing={"noise": 0.03})
+    objects, arrays = Simulation(s, engine="objects"), Simulation(s, engine="arrays")
+    _agree(objects, arrays, rounds=400)
+    assert objects.result(0.0).line["formed"]
+
+
 def test_a_ring_whose_robots_jump_back_agrees():
     # robots far ahead of their places jump back (operations._back): 15 times in these
     # 200 rounds, none in the runs above

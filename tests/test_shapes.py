@@ -289,6 +289,23 @@ def test_a_ring_that_loses_its_min_next_to_a_wall_forms_inside_the_world():
     assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
 
 
+def test_a_ring_sensed_with_noise_forms_and_holds_still():
+    """Ring of 100, seed 2, sensing noise 0.04: every robot stood within 0.1 of its slot
+    by round 2,000 but some robot stepped 0.05 or more in every round, since a slot chained
+    over a hundred hops scatters by several times the noise and a fixed gain and dead band
+    walked the robot after it (the run never formed). A robot with a noisy sensor now
+    takes its slot as the mean of its readings near it (``motion._noisy_goal``)."""
+    sim, res = _run("ring", 100, 2, 800, sensing={"noise": 0.04})
+    assert _best_fit_error("ring", _by_key(sim)) <= 0.5
+    assert res.contacts == {"robot_robot": 0, "robot_obstacle": 0}
+    before = _by_key(sim)
+    for _ in range(30):  # and from the truth: nobody steps as much as the tolerance
+        sim.step()
+        after = _by_key(sim)
+        assert float(np.hypot(*(after - before).T).max()) < 0.05
+        before = after
+
+
 def test_a_spiral_does_not_close_before_its_robots_are_near_their_slots():
     """Seed 3 of 120: closing 20 rounds after the path held everyone, with robots still far
     from their loose slots, packed them into the wrong arms (26 inversions after 3,000

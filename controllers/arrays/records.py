@@ -186,6 +186,8 @@ STATE = np.dtype(
         ("has_est", np.bool_),
         ("est_x", np.float64),
         ("est_y", np.float64),
+        ("hold_n", np.int32),  # readings in it, with a noisy sensor (``_noisy_goal``)
+        ("scatter", np.float64),  # their mean square distance from it
         ("lane_best", np.float64),
         ("lane_wait", np.int32),
         ("lane_from", np.float64),
@@ -261,6 +263,7 @@ PARAMS = np.dtype(
         ("radius", np.float64),
         ("speed", np.float64),
         ("sense_range", np.float64),
+        ("noise", np.float64),
         ("safe_link", np.float64),
         ("clearance", np.float64),
         ("settle_rounds", np.int64),
@@ -311,6 +314,7 @@ def params_record(
         "radius": hw.radius,
         "speed": hw.speed,
         "sense_range": hw.sense_range,
+        "noise": hw.noise,
         "safe_link": p.safe_link,
         "clearance": p.avoidance.clearance,
         "settle_rounds": so.settle_rounds,

@@ -35,6 +35,11 @@ from controllers.sorting.motion import (
     FOLLOW_GIVE,
     GO_HOLD,
     LANE_SEARCH,
+    NOISY_BAND,
+    NOISY_MEAN,
+    NOISY_NEWS,
+    NOISY_WIDEST,
+    SCATTER_GAIN,
     TUG_MEMORY,
     TUG_PATIENCE,
     TUG_SLACK,
@@ -306,6 +311,41 @@ def close_up(me, P, closing: int) -> float:
 
 # ------------------------------------------------------------- the goal
 @njit(cache=True)
+def noisy_goal(me, P, gx: float, gy: float):
+    """``_noisy_goal``: far from my slot as without noise; near it, the mean of the
+    readings since the last news, or zero while that mean is within the dead band plus
+    its standard errors."""
+    v, n = me.scatter, me.hold_n
+    if not me.has_est:
+        ex, ey, n = gx, gy, 1
+    else:
+        dx, dy = gx - me.est_x, gy - me.est_y
+        e2 = dx * dx + dy * dy
+        news = min(2 * P.goal_jump, max(P.goal_jump, NOISY_NEWS * math.sqrt(v)))
+        if hypot(me.est_x, me.est_y) >= P.goal_jump:
+            n = 1
+            if e2 > P.goal_jump * P.goal_jump:
+                ex, ey = gx, gy
+            else:
+                a = P.goal_smoothing
+                ex, ey = me.est_x + a * dx, me.est_y + a * dy
+        elif e2 > news * news:
+            ex, ey, n = gx, gy, 1
+        else:
+            v += SCATTER_GAIN * (e2 - v)
+            n = min(n + 1, NOISY_MEAN)
+            ex, ey = me.est_x + dx / n, me.est_y + dy / n
+    me.has_est, me.est_x, me.est_y, me.hold_n, me.scatter = True, ex, ey, n, v
+    band = P.deadband + min(NOISY_WIDEST, NOISY_BAND * math.sqrt(v / n))
+    d = hypot(ex, ey)
+    if d < band:
+        return 0.0, 0.0
+    if d < P.goal_jump:
+        return ex * (d - band) / d, ey * (d - band) / d
+    return ex, ey
+
+
+@njit(cache=True)
 def slot_goal(me, P):
     """``_slot_goal``: (found, x, y), my slot on the min-max segment, or my rank's slot of
     the shape, filtered over rounds."""
@@ -328,6 +368,9 @@ def slot_goal(me, P):
         sx = me.min_x + (me.max_x - me.min_x) * f
         sy = me.min_y + (me.max_y - me.min_y) * f
         gx, gy = turn(sx, sy, -me.theta)
+    if P.noise > 0:
+        ex, ey = noisy_goal(me, P, gx, gy)
+        return True, ex, ey
     if not me.has_est or hypot(gx - me.est_x, gy - me.est_y) > P.goal_jump:
         ex, ey = gx, gy
     else:

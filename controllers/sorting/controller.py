@@ -99,6 +99,8 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.span = 0  # the path's length as I last knew it (``trees._chain``)
         self.top: Key = self.key  # the largest key from the root down to me (``trees._chain``)
         self._goal_est: Vec | None = None  # my slot, filtered over rounds (own frame)
+        self._hold_n = 0  # readings in that mean, with a noisy sensor (``_noisy_goal``)
+        self._scatter = 0.0  # and their mean square distance from it
         self._lane_best = math.inf  # nearest I have come to my slot lately
         self._lane_wait = 0  # rounds without getting nearer
         self._lane_from = math.inf  # how far my slot was when I last took a lane
