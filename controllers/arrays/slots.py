@@ -311,38 +311,33 @@ def close_up(me, P, closing: int) -> float:
 
 # ------------------------------------------------------------- the goal
 @njit(cache=True)
-def noisy_goal(me, P, gx: float, gy: float):
-    """``_noisy_goal``: far from my slot as without noise; near it, the mean of the
-    readings since the last news, or zero while that mean is within the dead band plus
-    its standard errors."""
-    v, n = me.scatter, me.hold_n
-    if not me.has_est:
-        ex, ey, n = gx, gy, 1
-    else:
-        dx, dy = gx - me.est_x, gy - me.est_y
-        e2 = dx * dx + dy * dy
-        news = min(2 * P.goal_jump, max(P.goal_jump, NOISY_NEWS * math.sqrt(v)))
-        if hypot(me.est_x, me.est_y) >= P.goal_jump:
-            n = 1
-            if e2 > P.goal_jump * P.goal_jump:
-                ex, ey = gx, gy
-            else:
-                a = P.goal_smoothing
-                ex, ey = me.est_x + a * dx, me.est_y + a * dy
-        elif e2 > news * news:
-            ex, ey, n = gx, gy, 1
-        else:
-            v += SCATTER_GAIN * (e2 - v)
-            n = min(n + 1, NOISY_MEAN)
-            ex, ey = me.est_x + dx / n, me.est_y + dy / n
-    me.has_est, me.est_x, me.est_y, me.hold_n, me.scatter = True, ex, ey, n, v
-    band = P.deadband + min(NOISY_WIDEST, NOISY_BAND * math.sqrt(v / n))
+def in_band(me, P, ex: float, ey: float):
+    """``_in_band``: zero while my slot's mean is within the dead band plus its standard
+    errors; near it, only the step back within that band."""
+    band = P.deadband + min(NOISY_WIDEST, NOISY_BAND * math.sqrt(me.scatter / me.hold_n))
     d = hypot(ex, ey)
     if d < band:
         return 0.0, 0.0
     if d < P.goal_jump:
         return ex * (d - band) / d, ey * (d - band) / d
     return ex, ey
+
+
+@njit(cache=True)
+def noisy_goal(me, P, gx: float, gy: float):
+    """``_noisy_goal``: near my slot, the mean of the readings since the last news."""
+    v, n = me.scatter, me.hold_n
+    dx, dy = gx - me.est_x, gy - me.est_y
+    e2 = dx * dx + dy * dy
+    news = min(2 * P.goal_jump, max(P.goal_jump, NOISY_NEWS * math.sqrt(v)))
+    if e2 > news * news:
+        ex, ey, n = gx, gy, 1
+    else:
+        v += SCATTER_GAIN * (e2 - v)
+        n = min(n + 1, NOISY_MEAN)
+        ex, ey = me.est_x + dx / n, me.est_y + dy / n
+    me.est_x, me.est_y, me.hold_n, me.scatter = ex, ey, n, v
+    return in_band(me, P, ex, ey)
 
 
 @njit(cache=True)
@@ -368,7 +363,8 @@ def slot_goal(me, P):
         sx = me.min_x + (me.max_x - me.min_x) * f
         sy = me.min_y + (me.max_y - me.min_y) * f
         gx, gy = turn(sx, sy, -me.theta)
-    if P.noise > 0:
+    noisy = P.noise > 0
+    if noisy and me.has_est and hypot(me.est_x, me.est_y) < P.goal_jump:
         ex, ey = noisy_goal(me, P, gx, gy)
         return True, ex, ey
     if not me.has_est or hypot(gx - me.est_x, gy - me.est_y) > P.goal_jump:
@@ -377,6 +373,10 @@ def slot_goal(me, P):
         a = P.goal_smoothing
         ex, ey = me.est_x + a * (gx - me.est_x), me.est_y + a * (gy - me.est_y)
     me.has_est, me.est_x, me.est_y = True, ex, ey
+    if noisy:
+        me.hold_n = 1
+        ex, ey = in_band(me, P, ex, ey)
+        return True, ex, ey
     if hypot(ex, ey) < P.deadband:
         return True, 0.0, 0.0
     return True, ex, ey

@@ -569,7 +569,8 @@ class Motion:
         # rounds, and within ``deadband`` of it I hold still, rather than jitter forever.
         est = self._goal_est
         p = self.p
-        if p.hardware.noise > 0:
+        noisy = p.hardware.noise > 0
+        if noisy and est is not None and math.hypot(*est) < p.sorting.goal_jump:
             return self._noisy_goal(gx, gy)
         if est is None or math.hypot(gx - est[0], gy - est[1]) > p.sorting.goal_jump:
             est = (gx, gy)
@@ -577,51 +578,49 @@ class Motion:
             a = p.sorting.goal_smoothing
             est = (est[0] + a * (gx - est[0]), est[1] + a * (gy - est[1]))
         self._goal_est = est
+        if noisy:
+            self._hold_n = 1
+            return self._in_band(est)
         if math.hypot(*est) < p.sorting.deadband:
             return ZERO
         return est
 
     def _noisy_goal(self, gx: float, gy: float) -> Vec:
-        """``_slot_goal`` for a robot whose sensor is noisy (its datasheet's ``noise``).
+        """``_slot_goal`` near my slot, for a robot whose sensor is noisy (its datasheet's
+        ``noise``); farther than ``goal_jump`` it goes as without noise.
 
         Chained over a hundred hops, a slot estimate scatters by several times the
         sensor's noise, round after round, and a fixed gain and dead band let it walk the
-        robot about for ever (square-190 at a noise of 0.03 never held still). Far from
-        my slot I go as without noise. Within ``goal_jump`` of it, my slot is the mean of
-        the readings since the last news (up to ``NOISY_MEAN`` of them); news is a
-        reading further off than ``goal_jump`` and ``NOISY_NEWS`` times the scatter the
-        readings have there (but never more than twice ``goal_jump``, or a slot that
-        moves steadily would drag a lagging mean, and the scatter, up without end:
-        spiral-100 at a noise of 0.02); and I hold still while the mean is within the dead band
-        plus ``NOISY_BAND`` of its standard errors (at most ``NOISY_WIDEST``), and step
-        only back within that band."""
+        robot about for ever (square-190 at a noise of 0.03 never held still). Near it, my
+        slot is the mean of the readings since the last news (up to ``NOISY_MEAN`` of
+        them); news is a reading further off than ``goal_jump`` and ``NOISY_NEWS`` times
+        the scatter the readings have there (but never more than twice ``goal_jump``, or a
+        slot that moves steadily would drag a lagging mean, and the scatter, up without
+        end: spiral-100 at a noise of 0.02)."""
         p = self.p.sorting
         est, n, v = self._goal_est, self._hold_n, self._scatter
-        if est is None:
+        dx, dy = gx - est[0], gy - est[1]
+        e2 = dx * dx + dy * dy
+        news = min(2 * p.goal_jump, max(p.goal_jump, NOISY_NEWS * math.sqrt(v)))
+        if e2 > news * news:
             est, n = (gx, gy), 1
         else:
-            dx, dy = gx - est[0], gy - est[1]
-            e2 = dx * dx + dy * dy
-            news = min(2 * p.goal_jump, max(p.goal_jump, NOISY_NEWS * math.sqrt(v)))
-            if math.hypot(*est) >= p.goal_jump:  # on my way: as without noise
-                n = 1
-                if e2 > p.goal_jump * p.goal_jump:
-                    est = (gx, gy)
-                else:
-                    a = p.goal_smoothing
-                    est = (est[0] + a * dx, est[1] + a * dy)
-            elif e2 > news * news:
-                est, n = (gx, gy), 1
-            else:
-                v += SCATTER_GAIN * (e2 - v)
-                n = min(n + 1, NOISY_MEAN)
-                est = (est[0] + dx / n, est[1] + dy / n)
+            v += SCATTER_GAIN * (e2 - v)
+            n = min(n + 1, NOISY_MEAN)
+            est = (est[0] + dx / n, est[1] + dy / n)
         self._goal_est, self._hold_n, self._scatter = est, n, v
-        band = p.deadband + min(NOISY_WIDEST, NOISY_BAND * math.sqrt(v / n))
+        return self._in_band(est)
+
+    def _in_band(self, est: Vec) -> Vec:
+        """A noisy robot holds still while its slot's mean is within the dead band plus
+        ``NOISY_BAND`` of its standard errors (at most ``NOISY_WIDEST``), and near it steps
+        only back within that band, not to a mean that scatters."""
+        p = self.p.sorting
+        band = p.deadband + min(NOISY_WIDEST, NOISY_BAND * math.sqrt(self._scatter / self._hold_n))
         d = math.hypot(*est)
         if d < band:
             return ZERO
-        if d < p.goal_jump:  # near: just back within the band, not to a mean that scatters
+        if d < p.goal_jump:
             return (est[0] * (d - band) / d, est[1] * (d - band) / d)
         return est
 
