@@ -247,6 +247,15 @@ def test_a_path_robot_shut_in_a_u_by_a_random_layout_leaves_the_path():
     _forms_clear_of_the_walls(s)
 
 
+def test_a_branch_robot_shut_in_a_u_goes_out_as_a_leaf():
+    # seed 4: robots placed inside a U that opens down hang from parents outside, through
+    # the wall; following the wall toward the opening, the parent's edge held one back at
+    # full length, a step out and a step back, and the run had not formed in 3,000 rounds.
+    # Now it goes as a leaf to where its parent is, hanging from whoever is nearest there
+    s = sc.load("scenarios/obstacle-u-away.yaml").with_overrides(seed=4)
+    _forms_clear_of_the_walls(s)
+
+
 def test_a_robot_that_approaches_a_partner_behind_a_wall_goes_round_the_wall():
     # a U that opens to the left, 45 random robots (seed 5): the robot ranked 38, inside,
     # walked toward a path robot beyond the U's back wall. Its aim was one step, a

@@ -123,6 +123,9 @@ def test_slots_rule_agrees_for_200_rounds(n, seed):
         # robots shut in behind a wall that leave the path (the first at round 124), and
         # the rope anchored farther along (round 300; detour.py)
         ("scenarios/obstacle-u-trap-five.yaml", 1000),
+        # a branch robot shut in a U that goes out as a leaf (round 275), and takes another
+        # parent on its way (round 320; detour.py)
+        ("scenarios/obstacle-u-away.yaml", 500),
         ("scenarios/corridor-50-narrow.yaml", 400),  # lanes beside a crowded line
     ],
 )

@@ -211,6 +211,11 @@ STATE = np.dtype(
         ("leaving", np.int32),
         ("detour", np.int32),
         ("rejoin", np.bool_),
+        ("shut_in", np.int32),
+        ("rehang", np.int32),
+        ("has_to", np.bool_),  # a branch robot's detour: where it goes (``_detour_to``)
+        ("to_x", np.float64),
+        ("to_y", np.float64),
         # the boundary follower (``controllers/bug.py``), and the aim it was started for
         ("f_active", np.bool_),
         ("f_side", np.float64),
@@ -390,6 +395,7 @@ OPTIONAL = {
     "probe_at": ("has_probe", ("probe_x", "probe_y")),
     "succ_key": ("succ", ("succ_v", "succ_s")),
     "_goal_est": ("has_est", ("est_x", "est_y")),
+    "_detour_to": ("has_to", ("to_x", "to_y")),
     "heading": ("has_heading", ("heading",)),
     "kept_heading": ("has_kept", ("kept_heading",)),
     "last_min": ("has_last", ("last_x", "last_y")),

@@ -28,14 +28,16 @@ from controllers.arrays.sort import (
     feedback,
     find,
     fresh,
+    fresh_row,
     freshness,
     handshake,
     index,
+    names_me,
     restart,
     seen_at,
 )
 from controllers.robot import CREEP, ESCAPE_ROUNDS, STUCK_ROUNDS
-from controllers.sorting.detour import LEAVE_AFTER, LEAVE_ROUNDS
+from controllers.sorting.detour import DETOUR_DONE, LEAVE_AFTER, LEAVE_ROUNDS
 
 
 # ----------------------------------------------------------------- memory
@@ -282,7 +284,20 @@ def _holders(me, wx: float, wy: float, sx: float, sy: float, keep, kept, P) -> N
 
 
 @njit(cache=True)
-def _pin(me, L, H, ht, P) -> None:
+def _hang(me, L, H, ht, S, P) -> bool:
+    """``Detour._someone_to_hang_from``."""
+    for i in range(me.nheard):
+        m = L[H[i].at]
+        if m.sn == me.parent or m.parent == NONE or m.leaving or not fresh_row(me, L, H, ht, P, i):
+            continue
+        j = seen_at(me, S, m.sn)
+        if j >= 0 and hypot(S[j].x, S[j].y) <= P.safe_link:
+            return True
+    return False
+
+
+@njit(cache=True)
+def _pin(me, L, H, ht, S, P) -> None:
     """``Detour._pin``: rounds the edge of a parent that cannot follow me (the root, or one
     held back by its own parent) held me back while I followed a wall; too many, and I
     leave the path; and the rounds my parent's edge held me back while I followed a child
@@ -300,6 +315,11 @@ def _pin(me, L, H, ht, P) -> None:
         me.roped, me.rope_child = 0, NONE
     if me.detour > 0:
         me.detour -= 1
+    me.rehang = me.rehang + 1 if me.detour > 0 and holds else 0
+    if me.has_to and me.leaving == 0:
+        near = hypot(me.to_x, me.to_y) < DETOUR_DONE
+        if me.detour == 0 or near or me.rehang >= LEAVE_AFTER:
+            me.detour, me.has_to = 0, False  # there, out of time, or held with no way on
     if me.leaving > 0:
         me.leaving -= 1
         return
@@ -317,13 +337,29 @@ def _pin(me, L, H, ht, P) -> None:
     me.pinned = me.pinned + 1 if pinned else 0
     if me.pinned >= LEAVE_AFTER and me.detour == 0 and me.has_est:
         me.leaving, me.pinned, me.rejoin = LEAVE_ROUNDS, 0, False
+        return
+    # a branch robot shut in behind a wall from its parent (``Detour._pin``)
+    leaf = not (me.has_children or names_me(me, L, H))
+    free = pi >= 0 and not L[H[pi].at].leaving and leaf
+    shut = me.f_active and not me.on_path and me.detour == 0 and holds
+    me.shut_in = me.shut_in + 1 if shut and free else (me.shut_in if me.f_active else 0)
+    jp = seen_at(me, S, me.parent)
+    if (
+        me.shut_in >= LEAVE_AFTER
+        and free
+        and jp >= 0
+        and not slots.anchored(me, P)
+        and _hang(me, L, H, ht, S, P)
+    ):
+        me.leaving, me.shut_in, me.rejoin = LEAVE_ROUNDS, 0, False
+        me.has_to, me.to_x, me.to_y = True, S[jp].x, S[jp].y
 
 
 @njit(cache=True)
 def _moved(me, L, H, ht, S, P, sx: float, sy: float) -> None:
     """``SortingController.moved``: the step taken; remembered places shift the other way."""
     if P.slots:
-        _pin(me, L, H, ht, P)
+        _pin(me, L, H, ht, S, P)
     if P.shaped:
         slots.tug_stalled(me, P, sx, sy)
     if sx == 0.0 and sy == 0.0:
@@ -332,6 +368,8 @@ def _moved(me, L, H, ht, S, P, sx: float, sy: float) -> None:
         S[j].x, S[j].y = S[j].x - sx, S[j].y - sy
     if me.has_est:
         me.est_x, me.est_y = me.est_x - sx, me.est_y - sy
+    if me.has_to:
+        me.to_x, me.to_y = me.to_x - sx, me.to_y - sy
     if me.has_last:
         me.last_x, me.last_y = me.last_x - sx, me.last_y - sy
     if me.has_anchor:
@@ -371,7 +409,7 @@ def broadcast(me, P, out) -> None:
     out.ntug = me.nheld if sl else 0
     for q in range(TUG):
         out.tug[q] = me.held[q] if q < out.ntug else NONE
-    out.follows, out.leaving = me.going_round, me.leaving > 0
+    out.follows, out.leaving = me.going_round, me.leaving > 0 or me.detour > 0
     sh = P.shaped
     out.size, out.count = me.size if sh else 0, me.count if sh else 0
     out.has_heading, out.heading = sh and me.has_heading, me.heading

@@ -626,6 +626,8 @@ def tugger(me, L, H, ht, S, P, ids, n: int, walls) -> int:
 @njit(cache=True)
 def _own_goal(me, L, H, ht, S, P, mep: int, px: float, py: float, lanes: bool, walls):
     """``_own_goal``: (found, x, y)."""
+    if me.detour > 0 and me.has_to:
+        return True, me.to_x, me.to_y  # shut in off the path: to where my parent was
     if me.detour > 0 and me.has_est:
         return True, me.est_x, me.est_y
     ja = seen_at(me, S, me.approach) if me.approach != NONE else -1

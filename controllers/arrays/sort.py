@@ -22,8 +22,10 @@ from controllers.sorting.detour import (
     DETOUR_DONE,
     DETOUR_ROUNDS,
     FOLD_AFTER,
+    REHANG_AFTER,
     ROPE_AFTER,
     ROPE_GAIN,
+    SHUT_ROUNDS,
 )
 from controllers.sorting.operations import BACK_HOPS, SHORTCUT_FAR
 from controllers.sorting.trees import (
@@ -207,6 +209,8 @@ def restart(me, P, epoch: int) -> None:
         me.anchor_best, me.anchor_wait = math.inf, 0
     me.count, me.has_heading = 0, False
     me.pinned = me.roped = me.leaving = me.detour = 0
+    me.shut_in = me.rehang = 0
+    me.has_to = False
     me.sight, me.sight_wait = P.line_of_sight, 0
     me.seq = me.fresh_seq = 0
     me.stale = False
@@ -672,6 +676,8 @@ def reattach(me, L, H, ht, S, P, mep: int) -> int:
     if roped:
         cx, cy = S[jc].x, S[jc].y
         short = hypot(S[jp].x - cx, S[jp].y - cy) - ROPE_GAIN
+    elif leaving and me.has_to:  # out from behind a wall: nearest where I am going
+        cx, cy = me.to_x, me.to_y
     best_d, best_sn = np.inf, NONE
     for i in range(me.nheard):
         m = L[H[i].at]
@@ -686,10 +692,33 @@ def reattach(me, L, H, ht, S, P, mep: int) -> int:
         j = seen_at(me, S, m.sn)
         if tied and across(me, P, S[j].x, S[j].y):
             continue
-        d = hypot(S[j].x - cx, S[j].y - cy) if roped else hypot(S[j].x, S[j].y)
+        d = hypot(S[j].x - cx, S[j].y - cy)
         if roped and d >= short:
             continue
         if best_sn == NONE or d < best_d:
+            best_d, best_sn = d, m.sn
+    return best_sn
+
+
+@njit(cache=True)
+def rehang_to(me, L, H, S, P, mep: int) -> int:
+    """``_rehang_to``: on my detour, another robot in reach to hang from, neither an end
+    nor a leaf to be, nearest me or where I am going; NONE: none."""
+    if me.round - me.accepted_at <= P.jump_lock:
+        return NONE
+    ox, oy = (me.to_x, me.to_y) if me.has_to else (0.0, 0.0)
+    best_d, best_sn = np.inf, NONE
+    for i in range(me.nheard):
+        m = L[H[i].at]
+        if not switchable(me, m, mep) or m.parent == NONE:
+            continue
+        if (m.key_v == m.gmax_v and m.sn == m.gmax_s) or m.leaving:
+            continue
+        if not in_reach(me, L, H, S, P, m.sn, True, False):
+            continue
+        j = seen_at(me, S, m.sn)
+        d = hypot(S[j].x - ox, S[j].y - oy)
+        if best_sn == NONE or d < best_d or (d == best_d and m.sn < best_sn):
             best_d, best_sn = d, m.sn
     return best_sn
 
@@ -766,6 +795,11 @@ def candidates(me, L, H, ht, S, P, mep: int, strict: bool, ops, targets) -> int:
     k = 0
     pi = peer(me, L, H, me.parent, mep)
     if me.detour > 0:  # on my own way round: back on the path only at my slot
+        if strict and me.rehang >= REHANG_AFTER:
+            t = rehang_to(me, L, H, S, P, mep)
+            if t != NONE:
+                ops[0], targets[0] = REATTACH, t
+                return 1
         if strict and detour_done(me):
             t = jump(me, L, H, ht, S, P, mep, pi)
             if t != NONE:
@@ -966,7 +1000,9 @@ def handshake(me, L, H, ht, S, P, mep: int, draws) -> None:
                 switched = True
                 # a leaf that left the path goes round on its own; a jump ends that
                 gone = me.req_op == REATTACH and me.leaving > 0 and not me.rejoin
-                me.detour = DETOUR_ROUNDS if gone else 0
+                rehung = me.req_op == REATTACH and me.detour > 0  # on my way still
+                way = SHUT_ROUNDS if me.has_to else DETOUR_ROUNDS
+                me.detour = way if gone else me.detour if rehung else 0
                 me.leaving = 0
             me.sight = P.line_of_sight
             me.quiet_until = me.round + 2

@@ -120,6 +120,9 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self._keep_ids: tuple[int, ...] = ()
         # a robot the min holds back from behind a wall leaves the path (detour.py)
         self._pinned = 0  # rounds in a row the min's edge cut my step beside a wall
+        self._shut_in = 0  # rounds my parent's edge cut my step beside a wall, off the path
+        self._detour_to: Vec | None = None  # off the path: where my detour goes (own frame)
+        self._rehang = 0  # rounds in a row my parent's edge held me back on my detour
         self._roped = 0  # rounds in a row my parent's edge held me back as I followed a child
         self._rope_child = NONE  # that child
         self._far_since = -1  # round since which my path parent stood far off (-1: it does not)
@@ -184,6 +187,8 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self._seen = {sn: (x - sx, y - sy, t) for sn, (x, y, t) in self._seen.items()}
         if self._goal_est is not None:
             self._goal_est = (self._goal_est[0] - sx, self._goal_est[1] - sy)
+        if self._detour_to is not None:
+            self._detour_to = (self._detour_to[0] - sx, self._detour_to[1] - sy)
         if self.last_min is not None:
             self.last_min = (self.last_min[0] - sx, self.last_min[1] - sy)
         if self.kept_anchor is not None:
@@ -298,7 +303,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
             tug=self.held_by,
             need=self.need,
             follows=self.going_round,
-            leaving=self.leaving > 0,
+            leaving=self.leaving > 0 or self.detour > 0,  # a leaf to be, or one on its way
             size=self.size if self.shaped else 0,
             count=self.count if self.shaped else 0,
             heading=self.heading if self.shaped else None,

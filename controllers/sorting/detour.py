@@ -25,6 +25,18 @@ the line a path robot also leaves when it has followed a wall, held back by a tr
 and got no nearer its slot for ``FOLD_AFTER`` rounds, with its two path neighbours within
 reach of each other (so its child can take its parent): the rule of the fold below.
 
+A branch robot can be shut in too: placed inside a U, it hangs from a parent outside,
+through the wall, and following the wall toward the opening it is held by their edge at
+full length; it steps out, the link guard pulls it back, round after round. A leaf whose
+parent's edge holds it so for ``LEAVE_AFTER`` rounds beside a wall, while its parent stays
+(not leaving, not on its own way round) and someone else is within a link to hang from,
+goes as a leaf to where its parent is: it says it is leaving, so no one takes it as
+parent, and hangs from the robot in reach nearest where it is going (``_reattach``), not
+nearest itself, which held it back the wrong way round a triangle. Held back by its new
+parent for ``REHANG_AFTER`` rounds it takes another the same way (``_rehang_to``); held
+for ``LEAVE_AFTER`` with no one to take, or after ``SHUT_ROUNDS``, it is a branch robot
+again.
+
 On a ring or a square the path can also hang across the shape like a rope: a robot that
 was outside the shape when robots inside it became its path neighbours, and the shape
 closed between them. Its edges are at full length, its way to its slot is round the
@@ -55,7 +67,9 @@ ROPE_GAIN = 2.0  # how much nearer the child the new parent must be
 LEAVE_AFTER = 30  # rounds a pinned parent's edge holds me back beside a wall before I leave
 LEAVE_ROUNDS = 200  # rounds my children have to take my parent before I give up
 DETOUR_ROUNDS = 2000  # longest way round on my own
+SHUT_ROUNDS = 300  # longest way out from behind a wall to where my parent was
 DETOUR_DONE = 3.0  # this near my slot, I jump back on the path
+REHANG_AFTER = 3  # rounds my parent's edge holds me back on my detour before I take another
 FOLD_AFTER = 60  # rounds a path robot held by a tree edge gets no nearer its slot (a fold on
 # a shape; on the line, beside a wall)
 
@@ -82,6 +96,12 @@ class Detour:
             self._roped, self._rope_child = (1, self.following) if roped else (0, NONE)
         if self.detour > 0:
             self.detour -= 1
+        self._rehang = self._rehang + 1 if self.detour > 0 and self.parent in self.held_by else 0
+        if self._detour_to is not None and self.leaving == 0:
+            near = math.hypot(*self._detour_to) < DETOUR_DONE
+            if self.detour == 0 or near or self._rehang >= LEAVE_AFTER:
+                # there, out of time, or held back with no one else to hang from
+                self.detour, self._detour_to = 0, None
         if self.leaving > 0:
             self.leaving -= 1
             return
@@ -102,6 +122,39 @@ class Detour:
         self._pinned = self._pinned + 1 if pinned else 0
         if self._pinned >= LEAVE_AFTER and self.detour == 0 and self._goal_est is not None:
             self.leaving, self._pinned, self.rejoin = LEAVE_ROUNDS, 0, False
+            return
+        # a branch robot shut in behind a wall from its parent, held back by their edge as
+        # it follows the wall round (module docstring): it goes, as a leaf, to where its
+        # parent is now; held round after round, but not always in a row (a step out, a
+        # step back), so only leaving the wall starts the count again. Not from a parent
+        # that is leaving or on its own way round: it is not where I am to go; and only
+        # a leaf: children of mine inside could not take my parent outside
+        leaf = not (self.children or any(m.parent == self.sn for m, _ in self.heard.values()))
+        free = pm is not None and not pm.leaving and leaf
+        shut = walled and not self.on_path and self.detour == 0 and self.parent in self.held_by
+        self._shut_in = self._shut_in + 1 if shut and free else (self._shut_in if walled else 0)
+        there = self._seen.get(self.parent)
+        if (
+            self._shut_in >= LEAVE_AFTER
+            and free
+            and there is not None
+            and not self.anchored
+            and self._someone_to_hang_from()
+        ):
+            self.leaving, self._shut_in, self.rejoin = LEAVE_ROUNDS, 0, False
+            self._detour_to = (there[0], there[1])
+
+    def _someone_to_hang_from(self) -> bool:
+        """A robot other than my parent within a link of me, in my tree and staying: as a
+        leaf I must hang from someone, and with my parent my only link, leaving changes
+        nothing (behind a triangle's back, with the parent at its tip)."""
+        for sn, m in self._fresh_msgs().items():
+            at = self._seen.get(sn)
+            if sn == self.parent or m.parent == NONE or m.leaving or at is None:
+                continue
+            if math.hypot(at[0], at[1]) <= self.p.safe_link:
+                return True
+        return False
 
     def _fold_stuck(self) -> bool:
         """Whether I am the fold of a path that hangs across the shape, or on the line is

@@ -209,6 +209,8 @@ class Motion:
         """Where my own part of the sort takes me (before any tug); None: hold still.
         ``lanes``: take the lane detour if the straight way makes no progress."""
         nb = rd.neighbours
+        if self.detour > 0 and self._detour_to is not None:
+            return self._detour_to  # shut in off the path: on my way to where my parent was
         if self.detour > 0 and self._goal_est is not None:
             return self._goal_est  # off the path, on my own way round to my slot
         target = self.approach

@@ -23,7 +23,14 @@ from controllers.messages import (
 )
 from controllers.readings import Readings, Vec
 from controllers.shapes import closed
-from controllers.sorting.detour import DETOUR_ROUNDS, FOLD_AFTER, ROPE_AFTER, ROPE_GAIN
+from controllers.sorting.detour import (
+    DETOUR_ROUNDS,
+    FOLD_AFTER,
+    REHANG_AFTER,
+    ROPE_AFTER,
+    ROPE_GAIN,
+    SHUT_ROUNDS,
+)
 
 # a jump back (``_back``) skips at least this many places of the path (hops to the min,
 # ``dist``); nearer, the paper's navigation to the parent's parent does. Of 5 and 10, 10
@@ -71,7 +78,9 @@ class Operations:
                     # a leaf that left the path goes round on its own; a jump ends that
                     # (the fold of a path across a shape comes back as a branch robot)
                     leaving = req.op == REATTACH and self.leaving > 0 and not self.rejoin
-                    self.detour = DETOUR_ROUNDS if leaving else 0
+                    rehung = req.op == REATTACH and self.detour > 0  # on my way still
+                    way = SHUT_ROUNDS if self._detour_to is not None else DETOUR_ROUNDS
+                    self.detour = way if leaving else self.detour if rehung else 0
                     self.leaving = 0
                 self._sight = self.opts.line_of_sight
                 self.quiet_until = self.round + 2
@@ -157,6 +166,10 @@ class Operations:
         pm = self._peer(self.parent, msgs)
         out: list[tuple[int, int]] = []
         if self.detour > 0:  # on my own way round: back on the path only at my slot
+            if strict and self._rehang >= REHANG_AFTER:
+                target = self._rehang_to(msgs, rd)
+                if target is not None:
+                    return [(REATTACH, target)]
             target = self._jump(msgs, rd, pm) if strict and self._detour_done else None
             return [(JUMP, target)] if target is not None else []
         if self.slots and strict:
@@ -448,6 +461,9 @@ class Operations:
             return None
         if roped:
             short = math.hypot(pp[0] - child[0], pp[1] - child[1]) - ROPE_GAIN
+        # out from behind a wall, I hang from the robot nearest where I am going (it holds
+        # me on my way, not back); else from the robot nearest me
+        ox, oy = self._detour_to if leaving and self._detour_to is not None else (0.0, 0.0)
         best: tuple[float, int] | None = None
         for sn, m in msgs.items():
             if (
@@ -460,10 +476,36 @@ class Operations:
             ):
                 continue
             x, y = rd.neighbours[sn]
-            d = math.hypot(x - child[0], y - child[1]) if roped else math.hypot(x, y)
+            d = math.hypot(x - child[0], y - child[1]) if roped else math.hypot(x - ox, y - oy)
             if roped and d >= short:
                 continue
             if best is None or d < best[0]:
+                best = (d, sn)
+        return best[1] if best is not None else None
+
+    def _rehang_to(self, msgs: dict[int, Message], rd: Readings) -> int | None:
+        """On my detour, held back by my parent's edge: another robot in reach to hang from
+        instead, neither an end nor a leaf to be, the nearest me (on my way to my slot) or
+        the nearest where I am going (out from behind a wall); None: none. I am a leaf (no
+        one takes a robot on its detour as parent), so no choice closes a cycle; and
+        hanging from whoever is near, not from the robot I left, the way round can be
+        longer than a tree edge (a U that opens away from the line)."""
+        if self.round - self._accepted_at <= self.opts.jump_lock:
+            return None
+        ox, oy = self._detour_to if self._detour_to is not None else (0.0, 0.0)
+        best: tuple[float, int] | None = None
+        for sn, m in msgs.items():
+            if (
+                not self._switchable(sn, m)
+                or m.parent == NONE
+                or m.key == m.gmax
+                or m.leaving
+                or not self._in_reach(sn, rd)
+            ):
+                continue
+            x, y = rd.neighbours[sn]
+            d = math.hypot(x - ox, y - oy)
+            if best is None or (d, sn) < best:
                 best = (d, sn)
         return best[1] if best is not None else None
 

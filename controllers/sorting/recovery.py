@@ -36,6 +36,8 @@ class Recovery:
         self.request = self.accepted = None
         self.approach = NONE
         self._pinned = self._roped = self.leaving = self.detour = 0
+        self._shut_in = self._rehang = 0
+        self._detour_to = None
         self._sight, self._sight_wait = self.opts.line_of_sight, 0
         self.seq = self._fresh_seq = 0
         self.stale = False
