@@ -68,7 +68,8 @@ class Message:
     tug: tuple[int, ...] = ()  # in increasing order, at most ``TUG`` (the lowest)
     follows: int = NONE  # the tugger I go round a wall to this round: it leaves me room
     # the min holds me back from behind a wall: my children take my parent, and once a
-    # leaf I hang from another robot and go round on my own (slots rule, sorting/detour.py)
+    # leaf I hang from another robot and go round on my own (slots rule, sorting/detour.py);
+    # also said all the way round, so that no one takes me as parent on my way
     leaving: bool = False
     need: float = 0.0  # how far my own goal is: the farther of two tuggers is followed
     # a formation other than the line (controllers/shapes.py): robots in my primary
