@@ -256,6 +256,15 @@ def test_a_branch_robot_shut_in_a_u_goes_out_as_a_leaf():
     _forms_clear_of_the_walls(s)
 
 
+def test_a_leaf_out_from_behind_a_wall_hangs_from_the_robot_nearest_where_it_goes():
+    # seed 3: a robot held on the triangle's tip went out toward its parent, but took as
+    # its new parent the robot nearest itself, below the triangle, went round the back
+    # with it and stood there for good, its parent its only link. It now takes the robot
+    # nearest where it is going
+    s = sc.load("scenarios/checks-3/line-45-triangle.yaml").with_overrides(seed=3)
+    _forms_clear_of_the_walls(s)
+
+
 def test_a_robot_that_approaches_a_partner_behind_a_wall_goes_round_the_wall():
     # a U that opens to the left, 45 random robots (seed 5): the robot ranked 38, inside,
     # walked toward a path robot beyond the U's back wall. Its aim was one step, a
