@@ -32,7 +32,7 @@ from controllers.arrays.sort import (
     freshness,
     handshake,
     index,
-    names_me,
+    leaf,
     restart,
     seen_at,
 )
@@ -339,8 +339,7 @@ def _pin(me, L, H, ht, S, P) -> None:
         me.leaving, me.pinned, me.rejoin = LEAVE_ROUNDS, 0, False
         return
     # a branch robot shut in behind a wall from its parent (``Detour._pin``)
-    leaf = not (me.has_children or names_me(me, L, H))
-    free = pi >= 0 and not L[H[pi].at].leaving and leaf
+    free = pi >= 0 and not L[H[pi].at].leaving and leaf(me, L, H)
     shut = me.f_active and not me.on_path and me.detour == 0 and holds
     me.shut_in = me.shut_in + 1 if shut and free else (me.shut_in if me.f_active else 0)
     jp = seen_at(me, S, me.parent)

@@ -528,12 +528,13 @@ def is_tugger(me, L, H, ht, i: int) -> bool:
 
 
 @njit(cache=True)
-def names_me(me, L, H) -> bool:
-    """A message I hold names me as parent (any epoch, any root)."""
-    found = False
+def leaf(me, L, H) -> bool:
+    """``_leaf``: no child of mine, and no message I hold names me as parent (any epoch,
+    any root)."""
+    found = me.has_children
     for i in range(me.nheard):
         found = found or L[H[i].at].parent == me.sn
-    return found
+    return not found
 
 
 @njit(cache=True)
@@ -670,7 +671,7 @@ def reattach(me, L, H, ht, S, P, mep: int) -> int:
         return NONE
     if me.round - me.accepted_at <= P.jump_lock:
         return NONE
-    if not roped and (me.has_children or names_me(me, L, H)):
+    if not roped and not leaf(me, L, H):
         return NONE
     cx, cy, short = 0.0, 0.0, 0.0
     if roped:

@@ -129,8 +129,7 @@ class Detour:
         # step back), so only leaving the wall starts the count again. Not from a parent
         # that is leaving or on its own way round: it is not where I am to go; and only
         # a leaf: children of mine inside could not take my parent outside
-        leaf = not (self.children or any(m.parent == self.sn for m, _ in self.heard.values()))
-        free = pm is not None and not pm.leaving and leaf
+        free = pm is not None and not pm.leaving and self._leaf()
         shut = walled and not self.on_path and self.detour == 0 and self.parent in self.held_by
         self._shut_in = self._shut_in + 1 if shut and free else (self._shut_in if walled else 0)
         there = self._seen.get(self.parent)

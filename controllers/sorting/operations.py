@@ -455,9 +455,7 @@ class Operations:
             return None
         if self.round - self._accepted_at <= self.opts.jump_lock:
             return None
-        if not roped and (
-            self.children or any(m.parent == self.sn for m, _ in self.heard.values())
-        ):
+        if not roped and not self._leaf():
             return None
         if roped:
             short = math.hypot(pp[0] - child[0], pp[1] - child[1]) - ROPE_GAIN
@@ -482,6 +480,11 @@ class Operations:
             if best is None or d < best[0]:
                 best = (d, sn)
         return best[1] if best is not None else None
+
+    def _leaf(self) -> bool:
+        """Nobody below me: no child of mine, and no message I hold names me as parent
+        (any epoch, any root; a child's word may be on its way)."""
+        return not (self.children or any(m.parent == self.sn for m, _ in self.heard.values()))
 
     def _rehang_to(self, msgs: dict[int, Message], rd: Readings) -> int | None:
         """On my detour, held back by my parent's edge: another robot in reach to hang from
