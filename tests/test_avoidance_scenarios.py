@@ -73,6 +73,16 @@ def test_obstacle_scenarios_converge_clear_of_obstacles(name, seed):
     assert obstacles.clearance_ok(final, s, 0.0).all()
 
 
+def test_robots_passing_both_ways_beside_a_line_along_a_wall_take_two_lanes():
+    """In an 18-wide corridor the line ran along one wall, so the lanes of both ways were
+    on its free side: four robots each way met head on and stood 2 to 4 off the line for
+    good. Now the way whose side is walled takes a second lane out."""
+    r = _run("checks-4/corridor-60-long", 1)
+    _no_contact(r)
+    why = straight_sorted_line(r)
+    assert not why, why
+
+
 def test_random_placement_keeps_clear_of_obstacles():
     s = sc.from_dict(
         {

@@ -127,6 +127,10 @@ def test_slots_rule_agrees_for_200_rounds(n, seed):
         # parent on its way (round 320; detour.py)
         ("scenarios/obstacle-u-away.yaml", 500),
         ("scenarios/corridor-50-narrow.yaml", 400),  # lanes beside a crowded line
+        # lanes beside a line along a wall: the second lane out (from round 79)
+        ("scenarios/checks-4/corridor-60-long.yaml", 300),
+        # the min lost at round 40 leaves the line too short: the max makes room
+        ("scenarios/checks-4/lostmin-25-early.yaml", 240),
     ],
 )
 def test_slots_rule_with_faults_options_and_walls_agrees(path, rounds):

@@ -1,5 +1,6 @@
 """Faults the swarm survives: message loss, latency, sensing noise (scenarios/faults/)."""
 
+import numpy as np
 import pytest
 from physical import sorted_on_line, straight_sorted_line
 
@@ -135,3 +136,40 @@ def test_recovery_survives_an_unreliable_bus(name, bus):
         seed=2, **{"avoidance.method": "none", "physics.solid": False, **bus}
     )
     _recovered(run(s).to_dict())
+
+
+# ------------------------------------------------------------- a line with no room
+def _ends(r: dict) -> tuple[np.ndarray, np.ndarray]:
+    live = sorted((x for x in r["robots"] if not x.get("removed")), key=lambda x: x["value"])
+    return tuple(np.array([x["x"], x["y"]]) for x in (live[0], live[-1]))  # type: ignore[return-value]
+
+
+def test_a_line_too_short_for_its_robots_grows_from_the_max():
+    """Placed 3 apart, the min and the max leave 12 discs no line: the run still says so,
+    the min stays put, and the max walks away from it until the line has room."""
+    rng = np.random.default_rng(5)
+    spots = [(50.0 + 1.5 * (k % 4), 46.0 + 1.5 * (k // 4)) for k in range(12)]
+    values = [0.0, 11.0, *rng.permutation(np.arange(1.0, 11.0)).tolist()]
+    spots[0], spots[1] = (50.0, 50.0), (53.0, 50.0)
+    pairs = zip(values, spots, strict=True)
+    robots = [{"id": i, "value": v, "position": list(p)} for i, (v, p) in enumerate(pairs)]
+    s = sc.from_dict({"robots": {"list": robots}, "stop": {"until": "line", "max_rounds": 1500}})
+    r = run(s).to_dict()
+    assert not r["feasible"]
+    assert straight_sorted_line(r) == ""
+    lo, hi = _ends(r)
+    assert np.hypot(*(lo - (50.0, 50.0))) < 1e-9
+    assert np.hypot(*(hi - lo)) >= 11 * 1.1 - 1e-6
+    assert r["contacts"] == {"robot_robot": 0, "robot_obstacle": 0}
+
+
+def test_a_lost_min_that_leaves_the_line_too_short_still_ends_on_a_line():
+    """The min is lost at round 40: the new min and the max stand 12.9 apart, where 24
+    robots need 25.3 (before the max made room, the run stood so for good)."""
+    s = sc.load("scenarios/checks-4/lostmin-25-early.yaml").with_overrides(seed=1)
+    r = run(s).to_dict()
+    assert not r["feasible"] and r["line"]["formed"]
+    assert straight_sorted_line(r) == ""
+    lo, hi = _ends(r)
+    assert np.hypot(*(hi - lo)) >= 23 * 1.1 - 1e-6
+    assert r["contacts"] == {"robot_robot": 0, "robot_obstacle": 0}

@@ -39,6 +39,8 @@ from controllers.sorting.motion import (
     NOISY_MEAN,
     NOISY_NEWS,
     NOISY_WIDEST,
+    ROOM_EPS,
+    ROOM_OVER,
     SCATTER_GAIN,
     TUG_MEMORY,
     TUG_PATIENCE,
@@ -383,10 +385,10 @@ def slot_goal(me, P):
 
 
 @njit(cache=True)
-def walled(nx: float, ny: float, across: float, walls, P):
-    """``_walled``: whether a sensed boundary leaves no room for a lane on the + and -
-    sides of the line."""
-    room = P.lane + P.radius + P.clearance + 0.3
+def walled(nx: float, ny: float, across: float, walls, P, lanes: float):
+    """``_walled``: whether a sensed boundary leaves no room for a lane (``lanes`` lanes
+    out) on the + and - sides of the line."""
+    room = lanes * P.lane + P.radius + P.clearance + 0.3
     plus = minus = False
     for w in range(len(walls)):
         ax, ay, bx, by = walls[w, 0], walls[w, 1], walls[w, 2], walls[w, 3]
@@ -465,13 +467,18 @@ def by_lane(me, P, gx: float, gy: float, walls):
     if me.lane_side == 0.0 and out != 0.0:
         # on a ring or a square, a lane outside the shape: a slot on a corner (or on the
         # convex side of any bend) is open to the outside
-        plus, minus = walled(nx, ny, across, walls, P)
+        plus, minus = walled(nx, ny, across, walls, P, 1.0)
         side = out if not (plus if out > 0 else minus) else -out
         me.lane_side = side if me.lane_not != side else -side
     if me.lane_side == 0.0:
-        plus, minus = walled(nx, ny, across, walls, P)
+        plus, minus = walled(nx, ny, across, walls, P, 1.0)
         if plus != minus:  # a lane against a wall would be no lane at all
             me.lane_side = -1.0 if plus else 1.0
+            if not P.shaped and (1.0 if along < 0 else -1.0) != me.lane_side:
+                # both ways share the free side: the walled side's way is a second lane
+                plus, minus = walled(nx, ny, across, walls, P, 2.0)
+                if not (plus if me.lane_side > 0 else minus):
+                    me.lane_side *= 2.0
         elif me.lane_not != 0.0:
             me.lane_side = -me.lane_not
         elif abs(across) < 0.5:
@@ -681,6 +688,10 @@ def motion(me, L, H, ht, S, P, mep: int, walls):
         found, gx, gy = to_old_anchor(me, P)
         if found:
             return gx, gy, keep, kept
+    if anchored(me, P) and me.parent != NONE and not P.shaped:
+        found, gx, gy = room(me, P)
+        if found:
+            return gx, gy, keep, kept
     if anchored(me, P):
         return 0.0, 0.0, keep, kept  # the min and the max hold still
     jp = seen_at(me, S, me.parent)
@@ -739,6 +750,22 @@ def to_old_anchor(me, P):
     if d > P.speed:
         gx, gy = gx / d * P.speed, gy / d * P.speed
     return True, gx, gy
+
+
+@njit(cache=True)
+def room(me, P):
+    """``_room``: (walking, step x, step y), the max making room on a line too short."""
+    if not me.has_min or not me.has_theta or me.dist < 1:
+        return False, 0.0, 0.0
+    mx, my = turn(me.min_x, me.min_y, -me.theta)
+    d = hypot(mx, my)
+    gap = 2 * P.radius + P.clearance
+    short = me.dist * gap - d
+    if short <= ROOM_EPS or d < 1e-9:
+        return False, 0.0, 0.0
+    go = min(P.speed, short + ROOM_OVER)
+    me.aim_x, me.aim_y = -mx / d * (short + ROOM_OVER), -my / d * (short + ROOM_OVER)
+    return True, -mx / d * go, -my / d * go
 
 
 @njit(cache=True)

@@ -21,6 +21,8 @@ TUG_MEMORY = 20  # rounds a robot tugged from behind a wall goes on after the tu
 TUG_PATIENCE = 8  # rounds standing still behind a tugger before I go my own way (shapes)
 UNTUGGED = 60  # and for how long
 ANCHOR_NEAR = 0.05  # a new root this near where the lost min was is there (shapes)
+ROOM_EPS = 1e-6  # a max this much nearer the min than the path needs makes room
+ROOM_OVER = 0.3  # and goes this much beyond, so that it does not creep up to the edge
 ANCHOR_PATIENCE = 200  # rounds it gets no nearer before it holds still where it is
 # a robot whose sensor is noisy (``_noisy_goal``): the most readings its slot is the mean
 # of, how far off (in the readings' scatter) a reading is news, how many standard errors
@@ -63,6 +65,10 @@ class Motion:
             goal = self._to_old_anchor()
             if goal is not None:
                 return goal, keep
+        if self.anchored and self.parent != NONE and not self.shaped:
+            room = self._room()
+            if room is not None:
+                return room, keep
         if self.anchored:  # the min and the max hold still (SPEC §4.3), tugged or not
             return (0.0, 0.0), keep
         pp = nb.get(self.parent)
@@ -120,6 +126,24 @@ class Motion:
         if d > self.hw.speed:
             gx, gy = gx / d * self.hw.speed, gy / d * self.hw.speed
         return gx, gy
+
+    def _room(self) -> Vec | None:
+        """The max on a line too short for the path (SPEC §4.3) steps straight away from
+        the min until it is not. A lost min, a lost max or an added robot can leave the
+        new ends nearer than ``dist`` discs need, and then no slot rule can fit the path
+        between them: lostmin-25-early seeds 1 and 3 stood for good on a line 12.9 and
+        20.5 long that 24 robots needed 25.3 of. A line with room is never touched."""
+        if self.to_min is None or self.theta is None or self.dist < 1:
+            return None
+        mx, my = turn(self.to_min, -self.theta)
+        d = math.hypot(mx, my)
+        gap = 2 * self.hw.radius + self.p.avoidance.clearance
+        short = self.dist * gap - d
+        if short <= ROOM_EPS or d < 1e-9:
+            return None
+        go = min(self.hw.speed, short + ROOM_OVER)
+        self.aim = (-mx / d * (short + ROOM_OVER), -my / d * (short + ROOM_OVER))
+        return -mx / d * go, -my / d * go
 
     def _cut_off(self, nb: dict[int, Vec], tree: set[int]) -> tuple[int, ...]:
         """Neighbours in reach that have heard nothing from the root for ``seq_margin``
@@ -305,6 +329,13 @@ class Motion:
             plus, minus = self._walled((nx, ny), across, rd)
             if plus != minus:  # a lane against a wall would be no lane at all
                 self._lane_side = -1.0 if plus else 1.0
+                if not self.shaped and (1.0 if along < 0 else -1.0) != self._lane_side:
+                    # both ways share the free side: the way the walled side would take
+                    # is a second lane out, or two robots passing meet head on in one
+                    # lane for ever (corridor-60-long seed 1: eight robots, four each way)
+                    plus, minus = self._walled((nx, ny), across, rd, 2.0)
+                    if not (plus if self._lane_side > 0 else minus):
+                        self._lane_side *= 2.0
             elif self._lane_not != 0.0:
                 self._lane_side = -self._lane_not
             elif abs(across) < 0.5:
@@ -423,10 +454,10 @@ class Motion:
         px, py = turn(slot_at(self.opts.shape, r, n, spacing), self.heading)
         return (self.to_min[0] + px, self.to_min[1] + py)
 
-    def _walled(self, n: Vec, across: float, rd: Readings) -> tuple[bool, bool]:
-        """Whether a sensed boundary leaves no room for a lane on the + and - sides of
-        the line (``n`` its normal, ``across`` my offset from it)."""
-        room = self.opts.lane + self.hw.radius + self.p.avoidance.clearance + 0.3
+    def _walled(self, n: Vec, across: float, rd: Readings, lanes: float = 1.0) -> tuple[bool, bool]:
+        """Whether a sensed boundary leaves no room for a lane (``lanes`` lanes out) on the
+        + and - sides of the line (``n`` its normal, ``across`` my offset from it)."""
+        room = lanes * self.opts.lane + self.hw.radius + self.p.avoidance.clearance + 0.3
         plus = minus = False
         for seg in rd.walls:
             (ax, ay), (bx, by) = seg.a, seg.b
