@@ -83,6 +83,17 @@ def test_robots_passing_both_ways_beside_a_line_along_a_wall_take_two_lanes():
     assert not why, why
 
 
+def test_a_robot_back_from_its_way_round_the_u_finds_its_place_on_the_path_moved_on():
+    """u-trap-32-48x30 seed 3: every robot was out of the U by round 2,100, but one stood
+    at its slot as it had known it on leaving the path until its detour ran out, and the
+    line formed at round 3,607. It goes on as a branch robot after as long as a jump
+    back takes, and the line forms at round 2,218."""
+    r = _run("checks-4/u-trap-32-48x30", 3, max_rounds=2600)
+    _no_contact(r)
+    why = straight_sorted_line(r)
+    assert not why, why
+
+
 def test_random_placement_keeps_clear_of_obstacles():
     s = sc.from_dict(
         {

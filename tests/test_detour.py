@@ -109,15 +109,21 @@ def test_a_parent_free_to_follow_me_keeps_me_on_the_path():
     assert not sw.outbox[2].leaving
 
 
-def test_on_its_detour_a_robot_goes_to_its_slot_and_is_back_on_the_path_there():
+def _on_detour() -> HandSwarm:
+    """Robot 1 has left the path and hangs from robot 2, on its own way round."""
     sw = _swarm()
     _held(sw, 0, True, LEAVE_AFTER)
     for _ in range(40):
         sw.step()
         if sw.ctrl[1].parent == 2:
             break
+    assert sw.ctrl[1].detour > 0
+    return sw
+
+
+def test_on_its_detour_a_robot_goes_to_its_slot_and_is_back_on_the_path_there():
+    sw = _on_detour()
     c = sw.ctrl[1]
-    assert c.detour > 0
     # it heads for its slot, and takes no parent on the way
     for _ in range(30):
         sw.step()
@@ -140,3 +146,20 @@ def test_on_its_detour_a_robot_goes_to_its_slot_and_is_back_on_the_path_there():
             break
     assert sw.parents() == {0: -1, 1: 0, 2: 1, 3: 2}
     assert math.dist(sw.pos[1], (10.0, 0.0)) < DETOUR_DONE
+
+
+def test_on_its_detour_at_a_slot_the_path_has_left_a_robot_goes_on_as_a_branch_robot():
+    """Its slot as it knew it on leaving, with no one there to jump to (the path moved on
+    while it was away): it does not wait out its whole detour there."""
+    sw = _on_detour()
+    c = sw.ctrl[1]
+    sw.pos[1] = (40.0, 8.0)  # out of reach of the min, the only robot it could jump to
+    c._goal_est = (0.5, 0.0)
+    rounds = 0
+    while c.detour > 0 and rounds < 3 * LEAVE_AFTER:
+        sw.step()
+        sw.outbox[1] = c.moved((0.0, 0.0))
+        c._goal_est = (0.5, 0.0)
+        rounds += 1
+    assert c.detour == 0 and c.parent != 0
+    assert LEAVE_AFTER - 2 <= rounds <= LEAVE_AFTER + 2

@@ -120,8 +120,9 @@ def test_slots_rule_agrees_for_200_rounds(n, seed):
         # walls: the boundary follower, tugs round a wall, and the min's neighbour that
         # leaves the path to get round the U (detour.py)
         ("scenarios/obstacle-u-trap-next-to-min.yaml", 600),
-        # robots shut in behind a wall that leave the path (the first at round 124), and
-        # the rope anchored farther along (round 300; detour.py)
+        # robots shut in behind a wall that leave the path (the first at round 124), the
+        # rope anchored farther along (round 300), and a detour ended at a slot the path
+        # has left (round 282; detour.py)
         ("scenarios/obstacle-u-trap-five.yaml", 1000),
         # a branch robot shut in a U that goes out as a leaf (round 275), and takes another
         # parent on its way (round 320; detour.py)

@@ -213,6 +213,7 @@ STATE = np.dtype(
         ("rejoin", np.bool_),
         ("shut_in", np.int32),
         ("rehang", np.int32),
+        ("at_slot", np.int32),
         ("has_to", np.bool_),  # a branch robot's detour: where it goes (``_detour_to``)
         ("to_x", np.float64),
         ("to_y", np.float64),

@@ -24,6 +24,7 @@ from controllers.arrays.shapes import closed
 from controllers.arrays.sort import (
     NONE,
     _names,
+    detour_done,
     elect,
     feedback,
     find,
@@ -315,6 +316,10 @@ def _pin(me, L, H, ht, S, P) -> None:
         me.roped, me.rope_child = 0, NONE
     if me.detour > 0:
         me.detour -= 1
+    at = me.detour > 0 and not me.has_to and detour_done(me)
+    me.at_slot = me.at_slot + 1 if at else 0
+    if me.at_slot >= LEAVE_AFTER:
+        me.detour, me.at_slot = 0, 0
     me.rehang = me.rehang + 1 if me.detour > 0 and holds else 0
     if me.has_to and me.leaving == 0:
         near = hypot(me.to_x, me.to_y) < DETOUR_DONE

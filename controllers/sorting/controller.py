@@ -123,6 +123,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self._shut_in = 0  # rounds my parent's edge cut my step beside a wall, off the path
         self._detour_to: Vec | None = None  # off the path: where my detour goes (own frame)
         self._rehang = 0  # rounds in a row my parent's edge held me back on my detour
+        self._at_slot = 0  # rounds in a row on my own way round, at my slot as I knew it
         self._roped = 0  # rounds in a row my parent's edge held me back as I followed a child
         self._rope_child = NONE  # that child
         self._far_since = -1  # round since which my path parent stood far off (-1: it does not)

@@ -37,6 +37,12 @@ parent for ``REHANG_AFTER`` rounds it takes another the same way (``_rehang_to``
 for ``LEAVE_AFTER`` with no one to take, or after ``SHUT_ROUNDS``, it is a branch robot
 again.
 
+A robot on its own way round goes to its slot as it knew it when it left the path, and
+jumps back on there. While it is away the path can move on (the U's other robots come
+out and are inserted, and every slot shifts), so that no path robot it could jump to is
+in reach: at that slot for ``LEAVE_AFTER`` rounds, as long as a jump takes, it ends its
+detour and goes on as any branch robot does.
+
 On a ring or a square the path can also hang across the shape like a rope: a robot that
 was outside the shape when robots inside it became its path neighbours, and the shape
 closed between them. Its edges are at full length, its way to its slot is round the
@@ -96,6 +102,13 @@ class Detour:
             self._roped, self._rope_child = (1, self.following) if roped else (0, NONE)
         if self.detour > 0:
             self.detour -= 1
+        # at my slot as I knew it when I left the path, and no jump back on in as long as
+        # one takes: the path has moved on since (a U's robots came out and spread it), so
+        # I go on as any branch robot does (u-trap-32-48x30 seed 3 stood 1,500 rounds so)
+        at = self.detour > 0 and self._detour_to is None and self._detour_done
+        self._at_slot = self._at_slot + 1 if at else 0
+        if self._at_slot >= LEAVE_AFTER:
+            self.detour, self._at_slot = 0, 0
         self._rehang = self._rehang + 1 if self.detour > 0 and self.parent in self.held_by else 0
         if self._detour_to is not None and self.leaving == 0:
             near = math.hypot(*self._detour_to) < DETOUR_DONE
