@@ -20,14 +20,19 @@ from controllers.readings import Readings, Segment, Vec
 BEHIND = 0.15  # an aim is behind a wall when the straight way to it passes this near one
 
 
+def wall_point(seg: Segment) -> Vec:
+    """The point of a sensed segment nearest me (own frame: I am at the origin)."""
+    (ax, ay), (bx, by) = seg.a, seg.b
+    dx, dy = bx - ax, by - ay
+    dd = dx * dx + dy * dy
+    t = 0.0 if dd == 0 else max(0.0, min(1.0, -(ax * dx + ay * dy) / dd))
+    return ax + t * dx, ay + t * dy
+
+
 def _nearest_wall_point(readings: Readings) -> tuple[Vec, float, Segment] | None:
     best: tuple[Vec, float, Segment] | None = None
     for seg in readings.walls:
-        (ax, ay), (bx, by) = seg.a, seg.b
-        dx, dy = bx - ax, by - ay
-        dd = dx * dx + dy * dy
-        t = 0.0 if dd == 0 else max(0.0, min(1.0, -(ax * dx + ay * dy) / dd))
-        px, py = ax + t * dx, ay + t * dy
+        px, py = wall_point(seg)
         d = math.hypot(px, py)
         if best is None or d < best[1]:
             best = ((px, py), d, seg)

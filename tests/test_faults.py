@@ -5,7 +5,7 @@ import pytest
 from physical import sorted_on_line, straight_sorted_line
 
 from sim import scenario as sc
-from sim.loop import run
+from sim.loop import Simulation, run
 
 
 def _check(r: dict) -> None:
@@ -172,4 +172,23 @@ def test_a_lost_min_that_leaves_the_line_too_short_still_ends_on_a_line():
     assert straight_sorted_line(r) == ""
     lo, hi = _ends(r)
     assert np.hypot(*(hi - lo)) >= 23 * 1.1 - 1e-6
+    assert r["contacts"] == {"robot_robot": 0, "robot_obstacle": 0}
+
+
+def test_a_max_making_room_in_a_corridor_keeps_off_its_walls():
+    """A lost min leaves 49 robots in a corridor 12 wide a line too short: the max walks
+    out along the corridor, no nearer its wall than it started (1.9), not up to it; it
+    walked to 1.1 from the wall before, and a robot stood in the wedge between the line's
+    end and the wall for good."""
+    s = sc.load("scenarios/corridors/cor-50-w12-lostmin.yaml").with_overrides(seed=5)
+    start = Simulation(s)
+    keys = start.keys()
+    y0 = start.positions_by_id()[max(keys, key=keys.get)][1]
+    r = run(s).to_dict()
+    assert not r["feasible"]
+    assert straight_sorted_line(r) == ""
+    lo, hi = _ends(r)
+    assert np.hypot(*(hi - lo)) >= 48 * 1.1 - 1e-6
+    assert 1.5 < y0 < 2.5  # the wall is within a lane's room at the start
+    assert hi[1] >= y0 - 1e-6
     assert r["contacts"] == {"robot_robot": 0, "robot_obstacle": 0}

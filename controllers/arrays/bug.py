@@ -25,15 +25,21 @@ def reset(me) -> None:
 
 
 @njit(cache=True)
+def wall_point(walls, w: int):
+    """``bug.wall_point``: the point of sensed segment ``w`` nearest me (own frame)."""
+    ax, ay, cx, cy = walls[w, 0], walls[w, 1], walls[w, 2], walls[w, 3]
+    dx, dy = cx - ax, cy - ay
+    dd = dx * dx + dy * dy
+    t = 0.0 if dd == 0 else max(0.0, min(1.0, -(ax * dx + ay * dy) / dd))
+    return ax + t * dx, ay + t * dy
+
+
+@njit(cache=True)
 def _nearest(walls):
     """``_nearest_wall_point``: (row, x, y, distance); row -1 with no walls."""
     best, bx, by, bd = -1, 0.0, 0.0, 0.0
     for w in range(len(walls)):
-        ax, ay, cx, cy = walls[w, 0], walls[w, 1], walls[w, 2], walls[w, 3]
-        dx, dy = cx - ax, cy - ay
-        dd = dx * dx + dy * dy
-        t = 0.0 if dd == 0 else max(0.0, min(1.0, -(ax * dx + ay * dy) / dd))
-        px, py = ax + t * dx, ay + t * dy
+        px, py = wall_point(walls, w)
         d = hypot(px, py)
         if best < 0 or d < bd:
             best, bx, by, bd = w, px, py, d

@@ -11,7 +11,7 @@ import math
 import numpy as np
 from numba import njit
 
-from controllers.arrays.bug import behind_wall
+from controllers.arrays.bug import behind_wall, wall_point
 from controllers.arrays.motion import beside_parent, toward, tree_ids, wide_goal
 from controllers.arrays.pymath import hypot
 from controllers.arrays.shapes import (
@@ -41,6 +41,7 @@ from controllers.sorting.motion import (
     NOISY_WIDEST,
     ROOM_EPS,
     ROOM_OVER,
+    ROOM_SLIDE,
     SCATTER_GAIN,
     TUG_MEMORY,
     TUG_PATIENCE,
@@ -689,7 +690,7 @@ def motion(me, L, H, ht, S, P, mep: int, walls):
         if found:
             return gx, gy, keep, kept
     if anchored(me, P) and me.parent != NONE and not P.shaped:
-        found, gx, gy = room(me, P)
+        found, gx, gy = room(me, P, walls)
         if found:
             return gx, gy, keep, kept
     if anchored(me, P):
@@ -753,8 +754,9 @@ def to_old_anchor(me, P):
 
 
 @njit(cache=True)
-def room(me, P):
-    """``_room``: (walking, step x, step y), the max making room on a line too short."""
+def room(me, P, walls):
+    """``_room``: (walking, step x, step y), the max making room on a line too short,
+    a lane's room off every wall it senses."""
     if not me.has_min or not me.has_theta or me.dist < 1:
         return False, 0.0, 0.0
     mx, my = turn(me.min_x, me.min_y, -me.theta)
@@ -763,9 +765,22 @@ def room(me, P):
     short = me.dist * gap - d
     if short <= ROOM_EPS or d < 1e-9:
         return False, 0.0, 0.0
+    ux, uy = -mx / d, -my / d
+    off = P.lane + P.radius + P.clearance + 0.3
+    for w in range(len(walls)):
+        px, py = wall_point(walls, w)
+        q = hypot(px, py)
+        into = (ux * px + uy * py) / q if q > 1e-9 else 0.0
+        if q < off and into > 0:
+            ux, uy = ux - into * px / q, uy - into * py / q
+    u = hypot(ux, uy)
+    if u < ROOM_SLIDE:
+        ux, uy = -mx / d, -my / d  # in a corner: straight away, up to the walls
+    else:
+        ux, uy = ux / u, uy / u
     go = min(P.speed, short + ROOM_OVER)
-    me.aim_x, me.aim_y = -mx / d * (short + ROOM_OVER), -my / d * (short + ROOM_OVER)
-    return True, -mx / d * go, -my / d * go
+    me.aim_x, me.aim_y = ux * (short + ROOM_OVER), uy * (short + ROOM_OVER)
+    return True, ux * go, uy * go
 
 
 @njit(cache=True)

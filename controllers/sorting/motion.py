@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 
-from controllers.bug import BEHIND, ray_hits_wall
+from controllers.bug import BEHIND, ray_hits_wall, wall_point
 from controllers.messages import NONE
 from controllers.readings import Readings, Vec
 from controllers.shapes import centre, closed, outside, slot_at
@@ -23,6 +23,7 @@ UNTUGGED = 60  # and for how long
 ANCHOR_NEAR = 0.05  # a new root this near where the lost min was is there (shapes)
 ROOM_EPS = 1e-6  # a max this much nearer the min than the path needs makes room
 ROOM_OVER = 0.3  # and goes this much beyond, so that it does not creep up to the edge
+ROOM_SLIDE = 0.05  # a slide along the walls it keeps off shorter than this makes no room
 ANCHOR_PATIENCE = 200  # rounds it gets no nearer before it holds still where it is
 # a robot whose sensor is noisy (``_noisy_goal``): the most readings its slot is the mean
 # of, how far off (in the readings' scatter) a reading is news, how many standard errors
@@ -66,7 +67,7 @@ class Motion:
             if goal is not None:
                 return goal, keep
         if self.anchored and self.parent != NONE and not self.shaped:
-            room = self._room()
+            room = self._room(rd)
             if room is not None:
                 return room, keep
         if self.anchored:  # the min and the max hold still (SPEC §4.3), tugged or not
@@ -127,12 +128,17 @@ class Motion:
             gx, gy = gx / d * self.hw.speed, gy / d * self.hw.speed
         return gx, gy
 
-    def _room(self) -> Vec | None:
+    def _room(self, rd: Readings) -> Vec | None:
         """The max on a line too short for the path (SPEC §4.3) steps straight away from
         the min until it is not. A lost min, a lost max or an added robot can leave the
         new ends nearer than ``dist`` discs need, and then no slot rule can fit the path
         between them: lostmin-25-early seeds 1 and 3 stood for good on a line 12.9 and
-        20.5 long that 24 robots needed 25.3 of. A line with room is never touched."""
+        20.5 long that 24 robots needed 25.3 of. A line with room is never touched.
+
+        It keeps a lane's room from every wall it senses, sliding along one instead of
+        walking up to it: a line's end at a wall leaves a wedge between them that no robot
+        on that side can pass (cor-50-w12-lostmin seed 5, in scenarios/corridors: the max
+        walked out to 1.1 from a corridor's wall, and a robot stood in the wedge for good)."""
         if self.to_min is None or self.theta is None or self.dist < 1:
             return None
         mx, my = turn(self.to_min, -self.theta)
@@ -141,9 +147,24 @@ class Motion:
         short = self.dist * gap - d
         if short <= ROOM_EPS or d < 1e-9:
             return None
+        ux, uy = -mx / d, -my / d
+        off = self.opts.lane + self.hw.radius + self.p.avoidance.clearance + 0.3
+        for seg in rd.walls:
+            px, py = wall_point(seg)
+            q = math.hypot(px, py)
+            into = (ux * px + uy * py) / q if q > 1e-9 else 0.0
+            if q < off and into > 0:
+                ux, uy = ux - into * px / q, uy - into * py / q
+        u = math.hypot(ux, uy)
+        if u < ROOM_SLIDE:
+            # in a corner no slide makes room: straight away, up to the walls, as without
+            # them (line-40-add-two seed 0: the added max in the world's corner)
+            ux, uy = -mx / d, -my / d
+        else:
+            ux, uy = ux / u, uy / u
         go = min(self.hw.speed, short + ROOM_OVER)
-        self.aim = (-mx / d * (short + ROOM_OVER), -my / d * (short + ROOM_OVER))
-        return -mx / d * go, -my / d * go
+        self.aim = (ux * (short + ROOM_OVER), uy * (short + ROOM_OVER))
+        return ux * go, uy * go
 
     def _cut_off(self, nb: dict[int, Vec], tree: set[int]) -> tuple[int, ...]:
         """Neighbours in reach that have heard nothing from the root for ``seq_margin``
