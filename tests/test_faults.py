@@ -176,10 +176,10 @@ def test_a_lost_min_that_leaves_the_line_too_short_still_ends_on_a_line():
 
 
 def test_a_max_making_room_in_a_corridor_keeps_off_its_walls():
-    """A lost min leaves 49 robots in a corridor 12 wide a line too short: the max walks
-    out along the corridor, no nearer its wall than it started (1.9), not up to it; it
-    walked to 1.1 from the wall before, and a robot stood in the wedge between the line's
-    end and the wall for good."""
+    """A lost min leaves 49 robots in a corridor 12 wide a line too short: the max, 1.9
+    from a wall at the start, walks out along the corridor and off the wall to a lane's
+    room (2.5), not up to it; it walked to 1.1 from the wall before, and a robot stood in
+    the wedge between the line's end and the wall for good."""
     s = sc.load("scenarios/corridors/cor-50-w12-lostmin.yaml").with_overrides(seed=5)
     start = Simulation(s)
     keys = start.keys()
@@ -189,6 +189,6 @@ def test_a_max_making_room_in_a_corridor_keeps_off_its_walls():
     assert straight_sorted_line(r) == ""
     lo, hi = _ends(r)
     assert np.hypot(*(hi - lo)) >= 48 * 1.1 - 1e-6
-    assert 1.5 < y0 < 2.5  # the wall is within a lane's room at the start
-    assert hi[1] >= y0 - 1e-6
+    assert 1.5 < y0 < 2.0  # the wall is within a lane's room at the start
+    assert min(hi[1], s.world.size[1] - hi[1]) >= 2.4
     assert r["contacts"] == {"robot_robot": 0, "robot_obstacle": 0}

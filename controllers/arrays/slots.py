@@ -767,20 +767,27 @@ def room(me, P, walls):
         return False, 0.0, 0.0
     ux, uy = -mx / d, -my / d
     off = P.lane + P.radius + P.clearance + 0.3
+    bx = by = 0.0  # away from the walls nearer than that, to a lane's room
     for w in range(len(walls)):
         px, py = wall_point(walls, w)
         q = hypot(px, py)
         into = (ux * px + uy * py) / q if q > 1e-9 else 0.0
         if q < off and into > 0:
             ux, uy = ux - into * px / q, uy - into * py / q
+        if q < off and q > 1e-9:
+            bx, by = bx - (off - q) * px / q, by - (off - q) * py / q
     u = hypot(ux, uy)
     if u < ROOM_SLIDE:
-        ux, uy = -mx / d, -my / d  # in a corner: straight away, up to the walls
+        ux, uy, bx, by = -mx / d, -my / d, 0.0, 0.0  # in a corner: straight away
     else:
         ux, uy = ux / u, uy / u
     go = min(P.speed, short + ROOM_OVER)
-    me.aim_x, me.aim_y = ux * (short + ROOM_OVER), uy * (short + ROOM_OVER)
-    return True, ux * go, uy * go
+    sx, sy = ux * go + bx, uy * go + by
+    s = hypot(sx, sy)
+    if s > P.speed:
+        sx, sy = sx / s * P.speed, sy / s * P.speed
+    me.aim_x, me.aim_y = ux * (short + ROOM_OVER) + bx, uy * (short + ROOM_OVER) + by
+    return True, sx, sy
 
 
 @njit(cache=True)

@@ -149,22 +149,29 @@ class Motion:
             return None
         ux, uy = -mx / d, -my / d
         off = self.opts.lane + self.hw.radius + self.p.avoidance.clearance + 0.3
+        bx = by = 0.0  # away from the walls nearer than that, to a lane's room
         for seg in rd.walls:
             px, py = wall_point(seg)
             q = math.hypot(px, py)
             into = (ux * px + uy * py) / q if q > 1e-9 else 0.0
             if q < off and into > 0:
                 ux, uy = ux - into * px / q, uy - into * py / q
+            if q < off and q > 1e-9:
+                bx, by = bx - (off - q) * px / q, by - (off - q) * py / q
         u = math.hypot(ux, uy)
         if u < ROOM_SLIDE:
             # in a corner no slide makes room: straight away, up to the walls, as without
             # them (line-40-add-two seed 0: the added max in the world's corner)
-            ux, uy = -mx / d, -my / d
+            ux, uy, bx, by = -mx / d, -my / d, 0.0, 0.0
         else:
             ux, uy = ux / u, uy / u
         go = min(self.hw.speed, short + ROOM_OVER)
-        self.aim = (ux * (short + ROOM_OVER), uy * (short + ROOM_OVER))
-        return ux * go, uy * go
+        sx, sy = ux * go + bx, uy * go + by
+        s = math.hypot(sx, sy)
+        if s > self.hw.speed:
+            sx, sy = sx / s * self.hw.speed, sy / s * self.hw.speed
+        self.aim = (ux * (short + ROOM_OVER) + bx, uy * (short + ROOM_OVER) + by)
+        return sx, sy
 
     def _cut_off(self, nb: dict[int, Vec], tree: set[int]) -> tuple[int, ...]:
         """Neighbours in reach that have heard nothing from the root for ``seq_margin``
