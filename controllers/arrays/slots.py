@@ -386,10 +386,16 @@ def slot_goal(me, P):
 
 
 @njit(cache=True)
+def lane_room(P, lanes: float) -> float:
+    """``_lane_room``: how far off a wall must be for ``lanes`` lanes beside the line."""
+    return lanes * P.lane + P.radius + P.clearance + 0.3
+
+
+@njit(cache=True)
 def walled(nx: float, ny: float, across: float, walls, P, lanes: float):
     """``_walled``: whether a sensed boundary leaves no room for a lane (``lanes`` lanes
     out) on the + and - sides of the line."""
-    room = lanes * P.lane + P.radius + P.clearance + 0.3
+    room = lane_room(P, lanes)
     plus = minus = False
     for w in range(len(walls)):
         ax, ay, bx, by = walls[w, 0], walls[w, 1], walls[w, 2], walls[w, 3]
@@ -766,16 +772,17 @@ def room(me, P, walls):
     if short <= ROOM_EPS or d < 1e-9:
         return False, 0.0, 0.0
     ux, uy = -mx / d, -my / d
-    off = P.lane + P.radius + P.clearance + 0.3
+    off = lane_room(P, 1.0)
     bx = by = 0.0  # away from the walls nearer than that, to a lane's room
     for w in range(len(walls)):
         px, py = wall_point(walls, w)
         q = hypot(px, py)
-        into = (ux * px + uy * py) / q if q > 1e-9 else 0.0
-        if q < off and into > 0:
+        if not 1e-9 < q < off:
+            continue
+        into = (ux * px + uy * py) / q
+        if into > 0:  # no nearer: slide along it
             ux, uy = ux - into * px / q, uy - into * py / q
-        if q < off and q > 1e-9:
-            bx, by = bx - (off - q) * px / q, by - (off - q) * py / q
+        bx, by = bx - (off - q) * px / q, by - (off - q) * py / q
     u = hypot(ux, uy)
     if u < ROOM_SLIDE:
         ux, uy, bx, by = -mx / d, -my / d, 0.0, 0.0  # in a corner: straight away

@@ -148,16 +148,17 @@ class Motion:
         if short <= ROOM_EPS or d < 1e-9:
             return None
         ux, uy = -mx / d, -my / d
-        off = self.opts.lane + self.hw.radius + self.p.avoidance.clearance + 0.3
+        off = self._lane_room()
         bx = by = 0.0  # away from the walls nearer than that, to a lane's room
         for seg in rd.walls:
             px, py = wall_point(seg)
             q = math.hypot(px, py)
-            into = (ux * px + uy * py) / q if q > 1e-9 else 0.0
-            if q < off and into > 0:
+            if not 1e-9 < q < off:
+                continue
+            into = (ux * px + uy * py) / q
+            if into > 0:  # no nearer: slide along it
                 ux, uy = ux - into * px / q, uy - into * py / q
-            if q < off and q > 1e-9:
-                bx, by = bx - (off - q) * px / q, by - (off - q) * py / q
+            bx, by = bx - (off - q) * px / q, by - (off - q) * py / q
         u = math.hypot(ux, uy)
         if u < ROOM_SLIDE:
             # in a corner no slide makes room: straight away, up to the walls, as without
@@ -482,10 +483,15 @@ class Motion:
         px, py = turn(slot_at(self.opts.shape, r, n, spacing), self.heading)
         return (self.to_min[0] + px, self.to_min[1] + py)
 
+    def _lane_room(self, lanes: float = 1.0) -> float:
+        """How far off a wall must be for ``lanes`` lanes beside the line: the lanes, a
+        disc and its clearance, and 0.3 to spare."""
+        return lanes * self.opts.lane + self.hw.radius + self.p.avoidance.clearance + 0.3
+
     def _walled(self, n: Vec, across: float, rd: Readings, lanes: float = 1.0) -> tuple[bool, bool]:
         """Whether a sensed boundary leaves no room for a lane (``lanes`` lanes out) on the
         + and - sides of the line (``n`` its normal, ``across`` my offset from it)."""
-        room = lanes * self.opts.lane + self.hw.radius + self.p.avoidance.clearance + 0.3
+        room = self._lane_room(lanes)
         plus = minus = False
         for seg in rd.walls:
             (ax, ay), (bx, by) = seg.a, seg.b
