@@ -20,6 +20,8 @@ _SAMPLE = 0.2  # spacing of points along a sensed boundary segment
 _EPS = 1e-9
 _TIE = 1e-9  # angles this close to the reference bearing are on it (mirror symmetry)
 FREEST_STEPS = 32  # headings tried on each side of the goal by a jammed robot with no gap
+FREEST_AHEAD = FREEST_STEPS // 2 - 1  # of them, those that still go toward the goal
+PRESSED = 0.02  # a sensed robot nearer than this beyond its inflated radius presses me
 
 
 @dataclass(frozen=True, slots=True)
@@ -52,6 +54,14 @@ def _segment_points(seg: Segment, reach: float, radius: float) -> list[Obstacle]
         if x * x + y * y <= (reach + radius) ** 2:
             pts.append(Obstacle(x, y, radius, False))
     return pts
+
+
+def pressed(obstacles: list[Obstacle]) -> bool:
+    """Whether a sensed robot stands at the margin: it blocks a half-plane of bearings, so
+    two of them a little less than a disc apart leave no gap at all, and a wall beyond
+    closes what is left, however far off (a robot in the notch between two line discs,
+    a wall 2.5 away, waited there for good); yet it can slide out sideways."""
+    return any(o.moves and math.hypot(o.x, o.y) - o.radius < PRESSED for o in obstacles)
 
 
 def _wrap(a: float) -> float:
@@ -119,12 +129,16 @@ class FollowTheGap:
     fov_deg: float = 180.0
     margin: float = 0.1
     freest: bool = False  # with no gap, take the heading with the longest safe step
+    freest_pressed: bool = False  # with no gap, pressed by a robot: the freest way ahead
 
     @property
     def escape(self) -> FollowTheGap:
         """The same filter looking all around and following the gap alone: a jammed robot
-        backs into open space instead of waiting for a way toward its goal."""
-        return FollowTheGap(alpha=1.0, beta=0.0, fov_deg=360.0, margin=self.margin)
+        backs into open space instead of waiting for a way toward its goal; pressed by a
+        robot at the margin with no gap (``pressed``), it slides out sideways."""
+        return FollowTheGap(
+            alpha=1.0, beta=0.0, fov_deg=360.0, margin=self.margin, freest_pressed=True
+        )
 
     @property
     def escape_free(self) -> FollowTheGap:
@@ -201,17 +215,23 @@ class FollowTheGap:
         return Filtered((safe * math.cos(heading), safe * math.sin(heading)))
 
     def _none(self, goal: float, length: float, obstacles: list[Obstacle]) -> Filtered:
-        """No gap to follow: wait, or (``freest``) take the longest safe step."""
+        """No gap to follow: wait, or (``freest``) take the longest safe step; pressed
+        (``freest_pressed``), the longest that still goes some way toward the goal, so
+        that a robot slides out on the side it was heading, not back where it came from."""
         if self.freest:
             return _freest_step(goal, length, obstacles)
+        if self.freest_pressed and pressed(obstacles):
+            return _freest_step(goal, length, obstacles, FREEST_AHEAD)
         return Filtered((0.0, 0.0), waited=True)
 
 
-def _freest_step(goal: float, length: float, obstacles: list[Obstacle]) -> Filtered:
+def _freest_step(
+    goal: float, length: float, obstacles: list[Obstacle], turns: int = FREEST_STEPS
+) -> Filtered:
     """The heading with the longest safe step, tried every pi / FREEST_STEPS from the goal
-    bearing outward, nearer first on a tie; none at all: wait."""
+    bearing outward, ``turns`` each way, nearer first on a tie; none at all: wait."""
     best_h, best = goal, max_safe_length(goal, length, obstacles)
-    for k in range(1, FREEST_STEPS + 1):
+    for k in range(1, turns + 1):
         for sign in (1.0, -1.0):
             h = goal + sign * k * math.pi / FREEST_STEPS
             safe = max_safe_length(h, length, obstacles)

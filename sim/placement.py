@@ -83,7 +83,34 @@ def _line_fits(
         return True
     if minmax_distance(values, ids, pos) < need:
         return False
+    if not ends_off_walls(values, ids, pos, s, passage):
+        return False
     return not line_blocked(values, ids, pos, s, room=passage)
+
+
+def wall_room(s: Scenario, passage: float) -> np.ndarray:
+    """How far the line's ends keep from the world's walls, per axis: a disc's clearance
+    plus ``passage``, as from an obstacle, but never more than 40 % of the world's side,
+    so that a world narrower than that still places its line near the middle."""
+    full = s.robots.radius + s.avoidance.margin + passage
+    return np.minimum(full, 0.4 * np.asarray(s.world.size, dtype=float))
+
+
+def ends_off_walls(
+    values: np.ndarray, ids: np.ndarray, pos: np.ndarray, s: Scenario, passage: float
+) -> bool:
+    """The min and the max stand ``wall_room`` off the world's walls.
+
+    The walls are obstacles too: an end within two discs of one leaves a wedge between the
+    line and the wall, narrower than a disc toward the end, that a robot on the wall's side
+    whose slot lies toward that end cannot pass (the segment between two ends that keep off
+    a rectangle's walls keeps off them too).
+    """
+    order = np.lexsort((ids, values))
+    ends = pos[[order[0], order[-1]]]
+    room = wall_room(s, passage)
+    size = np.asarray(s.world.size, dtype=float)
+    return bool(((ends >= room) & (ends <= size - room)).all())
 
 
 def shape_fits(

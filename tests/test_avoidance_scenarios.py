@@ -165,6 +165,42 @@ def test_a_line_that_grazes_an_obstacle_is_drawn_again():
         assert obstacles.distance_to_segments(line, segs).min() > 2.8 - 0.05, seed
 
 
+def _ends(sim: Simulation) -> np.ndarray:
+    keys = sim.keys()
+    order = sorted(keys, key=keys.__getitem__)
+    pos = sim.positions_by_id()
+    return np.array([pos[order[0]], pos[order[-1]]])
+
+
+def test_random_placement_keeps_the_line_s_ends_off_the_world_s_walls():
+    # the walls are obstacles too: cor-30-w10 seed 3 drew its max 1.1 from a wall, the line
+    # ran off diagonally, and a robot between the line and the wall could not get past to
+    # its slot toward that end (a wedge narrower than a disc); it never formed
+    room = 0.5 + 0.1 + 2 * (2 * 0.5 + 0.1)
+    for seed in range(12):
+        s = sc.load("scenarios/corridors/cor-30-w10.yaml").with_overrides(seed=seed)
+        ends = _ends(Simulation(s))
+        assert (ends >= room - 1e-9).all() and (ends <= np.array([120, 10]) - room).all(), seed
+
+
+def test_a_world_too_narrow_for_that_room_still_places_its_line_near_the_middle():
+    # 5 wide: the full room (2.8) off both walls cannot be had, so the ends keep 40 % of
+    # the width off each wall (2.0), and a disc passes either side of the line
+    doc = {"world": {"size": [80, 5]}, "robots": {"count": 20}, "avoidance": {"method": "fgm"}}
+    for seed in range(4):
+        ends = _ends(Simulation(sc.from_dict(doc, source="narrow.yaml").with_overrides(seed=seed)))
+        assert (np.abs(ends[:, 1] - 2.5) <= 0.5 + 1e-9).all(), seed
+
+
+def test_a_corridor_whose_line_ran_into_a_notch_forms():
+    # cor-25-w8 seed 15, once its ends kept off the walls: a robot 0.93 off the line, in
+    # the notch between two line discs, stood still from round 1,000 to 4,000 (see
+    # test_fgm); read from the true positions: straight, sorted, no contact
+    r = _run("corridors/cor-25-w8", seed=15)
+    _no_contact(r)
+    assert straight_sorted_line(r) == ""
+
+
 def test_a_line_through_an_obstacle_is_reported_infeasible():
     from sim.loop import Simulation
 

@@ -8,7 +8,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from controllers.arrays.avoid import follow_the_gap, limit_step, obstacles, pull_back
+from controllers.arrays.avoid import follow_the_gap, freest_turns, limit_step, obstacles, pull_back
 from controllers.arrays.pymath import hypot
 from controllers.arrays.records import HEARD, SEEN
 from controllers.arrays.sort import find, index
@@ -51,7 +51,8 @@ def test_follow_the_gap_takes_the_same_step(ds, ws, step, escape):
     want = f(step, rd, P)
     hw = P.hardware
     obs = obstacles(discs, segs, hw.radius, hw.sense_range, f.margin)
-    got = follow_the_gap(*step, obs, f.alpha, f.beta, f.fov_deg, hw.sense_range, f.freest)
+    turns = freest_turns(obs, f.freest, f.freest_pressed)
+    got = follow_the_gap(*step, obs, f.alpha, f.beta, f.fov_deg, hw.sense_range, turns)
     assert (got[0], got[1]) == want.step and got[2] == want.waited
 
 
@@ -61,7 +62,7 @@ def test_a_robot_pinned_between_two_neighbours_slides_out_the_same_way_on_both()
     f = FollowTheGap().escape_free
     want = f((0.3, 1.0), Readings({}, discs), P)
     obs = obstacles(discs, np.zeros((0, 4)), P.hardware.radius, P.hardware.sense_range, f.margin)
-    got = follow_the_gap(0.3, 1.0, obs, f.alpha, f.beta, f.fov_deg, P.hardware.sense_range, True)
+    got = follow_the_gap(0.3, 1.0, obs, f.alpha, f.beta, f.fov_deg, P.hardware.sense_range, 32)
     assert (got[0], got[1]) == want.step != (0.0, 0.0) and not got[2]
 
 

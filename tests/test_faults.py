@@ -179,8 +179,9 @@ def test_a_max_making_room_in_a_corridor_keeps_off_its_walls():
     """A lost min leaves 49 robots in a corridor 12 wide a line too short: the max, 1.9
     from a wall at the start, walks out along the corridor and off the wall to a lane's
     room (2.5), not up to it; it walked to 1.1 from the wall before, and a robot stood in
-    the wedge between the line's end and the wall for good."""
-    s = sc.load("scenarios/corridors/cor-50-w12-lostmin.yaml").with_overrides(seed=5)
+    the wedge between the line's end and the wall for good. (Random placement now keeps
+    the ends off the walls: the layout is cor-50-w12-lostmin seed 5 as it drew it before.)"""
+    s = sc.load("tests/scenarios/max-near-wall.yaml")
     start = Simulation(s)
     keys = start.keys()
     y0 = start.positions_by_id()[max(keys, key=keys.get)][1]

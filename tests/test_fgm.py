@@ -107,20 +107,58 @@ def test_no_gap_gives_zero_step_and_a_wait():
 def test_a_robot_pressed_between_two_neighbours_slides_out_when_jammed():
     # two neighbours at the margin, a little less than a disc's room apart, and a third
     # behind: every bearing is blocked (a neighbour at the margin blocks a half-plane of
-    # them), so the escape waits for ever; the slots rule's escape on a shape steps out
-    # sideways, away from both, and stays clear of all three at every moment of the step
+    # them), so following the gap waits for ever; the escape steps out sideways, away
+    # from both, and stays clear of all three at every moment of the step (on a shape
+    # by any heading, on the line by one that still goes some way toward the goal)
     ds = [(0.05, -1.1), (0.08, 1.1), (-1.0, -0.9)]
     assert all(math.hypot(*d) >= R for d in ds)
     goal = (0.3, 1.0)
-    stuck = FGM.escape(goal, _readings(ds), P)
+    stuck = FollowTheGap(alpha=1.0, beta=0.0, fov_deg=360.0)(goal, _readings(ds), P)
     assert stuck.step == (0.0, 0.0) and stuck.waited
     free = FGM.escape_free(goal, _readings(ds), P)
     assert math.hypot(*free.step) > 0.05 and not free.waited
     assert not _enters(free.step, ds)
     after = [math.hypot(x - free.step[0], y - free.step[1]) for x, y in ds[:2]]
     assert min(after) > min(math.hypot(*d) for d in ds[:2])  # farther from both
+    ahead = FGM.escape(goal, _readings(ds), P)
+    assert math.hypot(*ahead.step) > 0.01 and not ahead.waited
+    assert not _enters(ahead.step, ds)
+    assert ahead.step[0] * goal[0] + ahead.step[1] * goal[1] > 0
     ring = [(R * math.cos(a), R * math.sin(a)) for a in np.linspace(0, 2 * math.pi, 12, False)]
     assert FGM.escape_free((1.0, 0.0), _readings(ring), P).step == (0.0, 0.0)  # no way out
+    assert FGM.escape((1.0, 0.0), _readings(ring), P).step == (0.0, 0.0)
+
+
+def test_a_robot_in_the_notch_between_two_line_discs_steps_out_past_a_far_wall():
+    # cor-25-w8 seed 15, round 236, as robot 20 sensed it (own frame): the line's discs
+    # run down its right, two of them at the margin either side of it, its goal down the
+    # line, a wall 2.4 to its left. The two discs leave it the bearings to the left, and
+    # the wall closes those, however far it is: the escape that follows the gap alone
+    # stood still there (in the same run, from round 1,000 to 4,000, before this rule).
+    # Pressed by a robot, the escape takes the freest heading toward its goal instead, a
+    # step the wall leaves all the room for.
+    ds = [
+        (0.5206595511595347, 4.106770726054573),
+        (0.7680240382856858, 1.8214740876781221),
+        (0.6386216789983924, 2.9602509865753635),
+        (0.8745459346761096, 0.6672115076169491),
+        (0.9925080625149678, -0.4793082318622492),
+        (1.3382892012639074, -3.915816873396926),
+        (1.1113519491294983, -1.6262002678230183),
+        (1.22075645792842, -2.7712610532166795),
+    ]
+    wall = Segment(
+        (-2.8148015449303974, 4.132419661972562), (-2.049101660335659, -4.56083132615202)
+    )
+    rd = Readings({}, np.array(ds), (wall,))
+    goal = (-0.018765513949765326, -0.999823912239651)
+    before = FollowTheGap(alpha=1.0, beta=0.0, fov_deg=360.0)(goal, rd, P)
+    assert math.hypot(*before.step) < 1e-3
+    out = FGM.escape(goal, rd, P)
+    assert not out.waited and math.hypot(*out.step) > 0.2
+    assert not _enters(out.step, ds)
+    assert out.step[0] < 0 and out.step[0] * goal[0] + out.step[1] * goal[1] > 0
+    assert -out.step[0] < 2.0 - P.hardware.radius - FGM.margin  # well short of the wall
 
 
 @settings(max_examples=300, deadline=None)

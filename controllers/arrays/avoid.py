@@ -9,7 +9,7 @@ import numpy as np
 from numba import njit
 
 from controllers.arrays.pymath import hypot
-from controllers.fgm import FREEST_STEPS
+from controllers.fgm import FREEST_AHEAD, FREEST_STEPS, PRESSED
 
 _SAMPLE = 0.2
 _EPS = 1e-9
@@ -155,9 +155,10 @@ def follow_the_gap(
     beta: float,
     fov_deg: float,
     reach: float,
-    freest: bool = False,
+    freest: int = 0,
 ):
-    """``FollowTheGap.__call__``: (step x, step y, waited)."""
+    """``FollowTheGap.__call__``: (step x, step y, waited). ``freest``: with no gap, the
+    longest safe step over that many headings each way (``_freest_step``); 0: wait."""
     length = hypot(gx, gy)
     if length < _EPS:
         return 0.0, 0.0, False
@@ -181,7 +182,7 @@ def follow_the_gap(
             k += 1
     found, a1, d1, a2, d2 = _widest_gap(iv[:k], half_fov, reach)
     if not found:
-        return _freest(goal, length, obs) if freest else (0.0, 0.0, True)
+        return _freest(goal, length, obs, freest) if freest else (0.0, 0.0, True)
     phi_gap = gap_centre(a1, d1, a2, d2)
     nearest = math.inf
     for i in range(len(obs)):
@@ -197,15 +198,32 @@ def follow_the_gap(
         heading = goal + phi_gap
         safe = max_safe_length(heading, length, obs)
         if safe <= 1e-6:
-            return _freest(goal, length, obs) if freest else (0.0, 0.0, True)
+            return _freest(goal, length, obs, freest) if freest else (0.0, 0.0, True)
     return safe * math.cos(heading), safe * math.sin(heading), False
 
 
 @njit(cache=True)
-def _freest(goal: float, length: float, obs: np.ndarray):
+def pressed(obs: np.ndarray) -> bool:
+    """``fgm.pressed``."""
+    for i in range(len(obs)):
+        if obs[i, 3] > 0.0 and hypot(obs[i, 0], obs[i, 1]) - obs[i, 2] < PRESSED:
+            return True
+    return False
+
+
+@njit(cache=True)
+def freest_turns(obs: np.ndarray, freest: bool, freest_pressed: bool) -> int:
+    """``follow_the_gap``'s ``freest`` for a ``FollowTheGap`` with these two fields."""
+    if freest:
+        return FREEST_STEPS
+    return FREEST_AHEAD if freest_pressed and pressed(obs) else 0
+
+
+@njit(cache=True)
+def _freest(goal: float, length: float, obs: np.ndarray, turns: int):
     """``fgm._freest_step``: (step x, step y, waited)."""
     best_h, best = goal, max_safe_length(goal, length, obs)
-    for k in range(1, FREEST_STEPS + 1):
+    for k in range(1, turns + 1):
         for sign in (1.0, -1.0):
             h = goal + sign * k * math.pi / FREEST_STEPS
             safe = max_safe_length(h, length, obs)

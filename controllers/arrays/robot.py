@@ -16,7 +16,14 @@ import numpy as np
 from numba import njit, prange
 
 from controllers.arrays import bug, slots
-from controllers.arrays.avoid import follow_the_gap, limit_step, obstacles, pull_back, straight
+from controllers.arrays.avoid import (
+    follow_the_gap,
+    freest_turns,
+    limit_step,
+    obstacles,
+    pull_back,
+    straight,
+)
 from controllers.arrays.motion import beside_parent, toward, tree_ids, wide_goal
 from controllers.arrays.pymath import hypot
 from controllers.arrays.records import TUG
@@ -195,7 +202,8 @@ def _avoid(gx: float, gy: float, obs, P, escape: bool):
     if not P.fgm:
         return gx, gy, False
     if escape:
-        return follow_the_gap(gx, gy, obs, 1.0, 0.0, 360.0, P.sense_range, P.shaped)
+        turns = freest_turns(obs, P.shaped, True)  # escape_free on a shape, else escape
+        return follow_the_gap(gx, gy, obs, 1.0, 0.0, 360.0, P.sense_range, turns)
     return follow_the_gap(gx, gy, obs, P.alpha, P.beta, P.fov_deg, P.sense_range)
 
 
