@@ -201,6 +201,16 @@ def test_a_corridor_whose_line_ran_into_a_notch_forms():
     assert straight_sorted_line(r) == ""
 
 
+def test_a_robot_off_the_line_on_its_walled_side_keeps_to_that_side():
+    # a corridor 5 wide: a robot between the line and the near wall, whose own side is
+    # too narrow for a lane's room, took the lane on the free side, across the line it
+    # cannot cross, and stood for good (narrow-20-w5 seed 6, from round 1,500 on); it now
+    # takes the lane on its own side. Seed 1 formed only with that (round 572)
+    r = _run("narrow/narrow-20-w5", seed=1)
+    _no_contact(r)
+    assert straight_sorted_line(r) == ""
+
+
 def test_a_line_through_an_obstacle_is_reported_infeasible():
     from sim.loop import Simulation
 

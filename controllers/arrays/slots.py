@@ -479,7 +479,10 @@ def by_lane(me, P, gx: float, gy: float, walls):
         me.lane_side = side if me.lane_not != side else -side
     if me.lane_side == 0.0:
         plus, minus = walled(nx, ny, across, walls, P, 1.0)
-        if plus != minus:  # a lane against a wall would be no lane at all
+        mine = 1.0 if across > 0 else -1.0
+        if plus != minus and abs(across) >= 0.5 and (plus if mine > 0 else minus):
+            me.lane_side = mine  # off the line on the walled side: no way across it
+        elif plus != minus:  # a lane against a wall would be no lane at all
             me.lane_side = -1.0 if plus else 1.0
             if not P.shaped and (1.0 if along < 0 else -1.0) != me.lane_side:
                 # both ways share the free side: the walled side's way is a second lane

@@ -356,7 +356,12 @@ class Motion:
             self._lane_side = side if self._lane_not != side else -side
         if self._lane_side == 0.0:
             plus, minus = self._walled((nx, ny), across, rd)
-            if plus != minus:  # a lane against a wall would be no lane at all
+            mine = 1.0 if across > 0 else -1.0
+            if plus != minus and abs(across) >= 0.5 and (plus if mine > 0 else minus):
+                # off the line on the walled side: the free side is across the line, and
+                # no robot can cross it (a corridor 5 wide: narrow-20-w5 seed 6)
+                self._lane_side = mine
+            elif plus != minus:  # a lane against a wall would be no lane at all
                 self._lane_side = -1.0 if plus else 1.0
                 if not self.shaped and (1.0 if along < 0 else -1.0) != self._lane_side:
                     # both ways share the free side: the way the walled side would take
