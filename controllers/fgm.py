@@ -60,7 +60,7 @@ def pressed(obstacles: list[Obstacle]) -> bool:
     """Whether a sensed robot stands at the margin: it blocks a half-plane of bearings, so
     two of them a little less than a disc apart leave no gap at all, and a wall beyond
     closes what is left, however far off (a robot in the notch between two line discs,
-    a wall 2.5 away, waited there for good); yet it can slide out sideways."""
+    a wall 2.4 away, stood still there for good); yet it can slide out sideways."""
     return any(o.moves and math.hypot(o.x, o.y) - o.radius < PRESSED for o in obstacles)
 
 

@@ -222,7 +222,7 @@ def make_layout(s: Scenario, rng: np.random.Generator, source: str = "scenario")
         "overlap": "robots do not fit without overlapping",
         "connected": "no connected communication graph found (comm_range too small?)",
         "fit_line": f"min-max distance never reached {need:.1f}, or the min-max segment "
-        "always crossed an obstacle (fit_line)",
+        "always crossed an obstacle or ended near a wall of the world (fit_line)",
     }[worst]
     if worst == "fit_line" and s.shaped:
         what = (
