@@ -138,6 +138,19 @@ def test_slots_rule_with_faults_options_and_walls_agrees(path, rounds):
     _agree(*_pair(path, 1, "slots"), rounds=rounds)
 
 
+@pytest.mark.parametrize(
+    "path, seed, rounds",
+    [
+        # escapes pressed between two line discs, a wall beyond (rounds 122 and 236)
+        ("scenarios/corridors/cor-25-w8.yaml", 15, 300),
+        # a corridor 5 wide: robots off the line on a walled side keep to it (from round 30)
+        ("scenarios/narrow/narrow-20-w5.yaml", 1, 250),
+    ],
+)
+def test_narrow_corridors_agree(path, seed, rounds):
+    _agree(*_pair(path, seed, "slots"), rounds=rounds)
+
+
 def test_slots_rule_writes_the_same_result_file(tmp_path, capsys):
     from sim.cli import main
 
