@@ -145,6 +145,9 @@ def test_slots_rule_with_faults_options_and_walls_agrees(path, rounds):
         ("scenarios/corridors/cor-25-w8.yaml", 15, 300),
         # a corridor 5 wide: robots off the line on a walled side keep to it (from round 30)
         ("scenarios/narrow/narrow-20-w5.yaml", 1, 250),
+        # branch robots kept in a band beside the line (from round 17), and a
+        # failed head-on lane sent round the end of the line (rounds 95 and 259)
+        ("scenarios/narrow/narrow-20-w5.yaml", 3, 300),
     ],
 )
 def test_narrow_corridors_agree(path, seed, rounds):

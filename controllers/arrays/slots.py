@@ -32,9 +32,13 @@ from controllers.sorting.detour import DETOUR_DONE, FOLD_AFTER
 from controllers.sorting.motion import (
     ANCHOR_NEAR,
     ANCHOR_PATIENCE,
+    BAND_FAR,
+    END_ALIGN,
+    END_PAST,
     FOLLOW_GIVE,
     GO_HOLD,
     LANE_SEARCH,
+    NARROW_SPARE,
     NOISY_BAND,
     NOISY_MEAN,
     NOISY_NEWS,
@@ -465,6 +469,7 @@ def by_lane(me, P, gx: float, gy: float, walls):
         me.lane_not = me.lane_side if failed else 0.0
         me.lane_from = d
         me.lane_rounds, me.lane_side = P.lane_rounds, 0.0
+        me.lane_end = 0.0
     if me.lane_rounds <= 0:
         return gx, gy
     ok, ax, ay, nx, ny, along, across, out = lane_frame(me, P, gx, gy)
@@ -477,6 +482,8 @@ def by_lane(me, P, gx: float, gy: float, walls):
         plus, minus = walled(nx, ny, across, walls, P, 1.0)
         side = out if not (plus if out > 0 else minus) else -out
         me.lane_side = side if me.lane_not != side else -side
+    if me.lane_side == 0.0 and not P.shaped:
+        me.lane_side = corridor_lane(me, P, ax, ay, nx, ny, along, across, walls)
     if me.lane_side == 0.0:
         plus, minus = walled(nx, ny, across, walls, P, 1.0)
         mine = 1.0 if across > 0 else -1.0
@@ -497,12 +504,107 @@ def by_lane(me, P, gx: float, gy: float, walls):
             me.lane_side = 1.0 if across > 0 else -1.0
     lane = me.lane_side * P.lane
     if abs(along) < 0.3:
-        me.lane_rounds = 0
+        me.lane_rounds, me.lane_end = 0, 0.0
         me.lane_best, me.lane_wait = d, 0
         return gx, gy
     off = lane - across
+    if abs(me.lane_end) == 1.0:  # along my side to past the end of the line
+        beyond = -me.lane_end * end_along(me, ax, ay, me.lane_end)
+        if beyond < END_PAST:
+            k = END_PAST + 0.5 - beyond
+            return me.lane_end * ax * k, me.lane_end * ay * k
+        me.lane_end *= 2.0
+    if me.lane_end != 0.0 or abs(lane) < P.lane - 1e-9:  # across into the lane, then along
+        if abs(off) >= END_ALIGN:
+            return nx * off, ny * off
+        me.lane_end = 0.0
     w = max(0.0, min(1.0, 1.0 - abs(off) / 1.2))
     return -ax * along * w + nx * off, -ay * along * w + ny * off
+
+
+@njit(cache=True)
+def corridor_lane(me, P, ax: float, ay: float, nx: float, ny: float, along, across, walls):
+    """``_corridor_lane``: in a corridor with no room for a second lane on either side,
+    the lane to take (a signed multiple of ``lane``), or 0."""
+    fp, fm = side_room(nx, ny, across, walls)
+    two = lane_room(P, 2.0)
+    if fp >= two or fm >= two:
+        return 0.0
+    op, om = narrow_lane(P, fp), narrow_lane(P, fm)
+    if op == 0.0 or om == 0.0:
+        return 0.0
+    way = 1.0 if along < 0 else -1.0
+    mine = (1.0 if across > 0 else -1.0) if abs(across) >= 0.5 else way
+    side = mine
+    if mine != way and me.lane_not * mine > 0:
+        side, me.lane_end = way, -way
+        trip = abs(end_along(me, ax, ay, -way)) + END_PAST
+        me.lane_rounds += math.ceil(2.0 * trip / P.speed)
+    return side * (op if side > 0 else om) / P.lane
+
+
+@njit(cache=True)
+def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
+    """``_banded``: a branch robot whose goal is far along a narrow corridor's line comes
+    straight out to its side's lane, then goes along it."""
+    pm = L[H[find(H, me.nheard, me.parent)].at]
+    if not pm.on_path or not me.has_theta or not pm.has_min or not pm.has_max:
+        return gx, gy
+    th = me.theta
+    ax, ay = turn(pm.max_x - pm.min_x, pm.max_y - pm.min_y, -th)
+    norm = hypot(ax, ay)
+    if norm < 1e-9:
+        return gx, gy
+    ax, ay = ax / norm, ay / norm
+    nx, ny = -ay, ax
+    along = gx * ax + gy * ay
+    mx, my = turn(pm.min_x, pm.min_y, -th)
+    across = -((px + mx) * nx + (py + my) * ny)
+    if abs(along) < BAND_FAR or abs(across) < 0.5:
+        return gx, gy
+    fp, fm = side_room(nx, ny, across, walls)
+    two = lane_room(P, 2.0)
+    if fp >= two or fm >= two:
+        return gx, gy
+    lane = narrow_lane(P, fp) if across > 0 else -narrow_lane(P, fm)
+    if lane == 0.0:
+        return gx, gy
+    off = lane - across
+    if abs(off) >= END_ALIGN:
+        return nx * off, ny * off
+    return ax * along + nx * off, ay * along + ny * off
+
+
+@njit(cache=True)
+def end_along(me, ax: float, ay: float, end: float) -> float:
+    """``_end_along``: how far along the line the min (``end`` -1) or max (+1) is."""
+    ex0 = me.min_x if end < 0 else me.max_x
+    ey0 = me.min_y if end < 0 else me.max_y
+    ex, ey = turn(ex0, ey0, -me.theta)
+    return ex * ax + ey * ay
+
+
+@njit(cache=True)
+def narrow_lane(P, free: float) -> float:
+    """``_narrow_lane``: how far off the line a lane goes where the wall is ``free`` from
+    it; 0: no lane."""
+    off = min(P.lane, free - P.radius - P.clearance - NARROW_SPARE)
+    return off if off >= 2.0 * P.radius + P.clearance + NARROW_SPARE / 4 else 0.0
+
+
+@njit(cache=True)
+def side_room(nx: float, ny: float, across: float, walls):
+    """``_side_room``: how far the nearest sensed boundary is on the + and - sides."""
+    plus = minus = math.inf
+    for w in range(len(walls)):
+        ax, ay, bx, by = walls[w, 0], walls[w, 1], walls[w, 2], walls[w, 3]
+        for t in (0.0, 0.25, 0.5, 0.75, 1.0):
+            c = across + (ax + (bx - ax) * t) * nx + (ay + (by - ay) * t) * ny
+            if c > 0:
+                plus = min(plus, c)
+            else:
+                minus = min(minus, -c)
+    return plus, minus
 
 
 @njit(cache=True)
@@ -671,6 +773,8 @@ def _own_goal(me, L, H, ht, S, P, mep: int, px: float, py: float, lanes: bool, w
             gx, gy = wide_goal(me, L, H, ht, S, P, gx, gy)
         return True, gx, gy
     gx, gy = waiting_point(me, L, H, S, P, px, py)
+    if lanes and not P.shaped:
+        gx, gy = banded(me, L, H, P, gx, gy, px, py, walls)
     return True, gx, gy
 
 

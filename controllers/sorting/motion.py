@@ -34,6 +34,10 @@ NOISY_BAND = 4.0
 NOISY_WIDEST = 0.1  # the widest band beyond the dead band
 SCATTER_GAIN = 0.1
 LANE_SEARCH = 40  # slots either side of its own that a robot in a lane looks for the nearest
+NARROW_SPARE = 0.2  # room a narrow lane leaves beyond a disc's clearance from the wall
+END_PAST = 1.5  # how far past the end of the line a robot going round it goes before crossing
+END_ALIGN = 0.1  # and how near its lane it comes before it goes along it
+BAND_FAR = 3.0  # a branch robot whose goal is this far along a narrow corridor's line goes by lane
 
 
 class Motion:
@@ -284,7 +288,10 @@ class Motion:
                 return None
             g = (pp[0] + fp[0]) / 2, (pp[1] + fp[1]) / 2
             return self._wide_goal(rd, g) if self.opts.goal_pairs > 1 else g
-        return self._waiting_point(pp, nb) if self.slots else self._beside_parent(pp, nb)
+        if not self.slots:
+            return self._beside_parent(pp, nb)
+        wait = self._waiting_point(pp, nb)
+        return self._banded(wait, rd, pp) if lanes and not self.shaped else wait
 
     def _wide_goal(self, rd: Readings, near: Vec) -> Vec:
         """Mean of the midpoints of the path robots k hops before and after me, for every
@@ -342,6 +349,7 @@ class Motion:
             self._lane_not = self._lane_side if failed else 0.0
             self._lane_from = d
             self._lane_rounds, self._lane_side = self.opts.lane_rounds, 0.0
+            self._lane_end = 0.0
         frame = self._lane_frame(goal) if self._lane_rounds > 0 else None
         if frame is None:
             return goal
@@ -354,6 +362,8 @@ class Motion:
             plus, minus = self._walled((nx, ny), across, rd)
             side = outside if not (plus if outside > 0 else minus) else -outside
             self._lane_side = side if self._lane_not != side else -side
+        if self._lane_side == 0.0 and not self.shaped:
+            self._lane_side = self._corridor_lane((ax, ay), (nx, ny), along, across, rd)
         if self._lane_side == 0.0:
             plus, minus = self._walled((nx, ny), across, rd)
             mine = 1.0 if across > 0 else -1.0
@@ -380,14 +390,116 @@ class Motion:
                 self._lane_side = 1.0 if across > 0 else -1.0
         lane = self._lane_side * self.opts.lane
         if abs(along) < 0.3:  # beside my slot: merge in
-            self._lane_rounds = 0
+            self._lane_rounds, self._lane_end = 0, 0.0
             self._lane_best, self._lane_wait = d, 0
             return goal
+        off = lane - across
+        if abs(self._lane_end) == 1.0:  # along my side to past the end of the line
+            beyond = -self._lane_end * self._end_along((ax, ay), self._lane_end)
+            if beyond < END_PAST:
+                k = END_PAST + 0.5 - beyond
+                return (self._lane_end * ax * k, self._lane_end * ay * k)
+            self._lane_end *= 2.0
+        if self._lane_end != 0.0 or abs(lane) < self.opts.lane - 1e-9:
+            # then straight across into the lane, and only then along it: a lane nearer
+            # the line than usual has a wall near, too near for follow-the-gap to enter
+            # the lane slantwise (the gap's far borders close it)
+            if abs(off) >= END_ALIGN:
+                return (nx * off, ny * off)
+            self._lane_end = 0.0
         # out into the lane first, blending into travel along it: the farther from the
         # lane, the less of the step goes along (no switching back and forth)
-        off = lane - across
         w = max(0.0, min(1.0, 1.0 - abs(off) / 1.2))
         return (-ax * along * w + nx * off, -ay * along * w + ny * off)
+
+    def _corridor_lane(self, a: Vec, n: Vec, along: float, across: float, rd: Readings) -> float:
+        """In a corridor with no room for a second lane on either side of the line: the
+        lane to take (a signed multiple of ``lane``), or 0 where this does not apply.
+
+        There one lane a side is all there is, so traffic keeps to a side by the way it
+        goes (toward the max: +), each lane as near the line as a disc passes its discs
+        where the wall leaves no more room (a corridor 5 wide has a lane either side). A
+        robot off the line on the other side keeps to it at first; once a lane there
+        brought it no nearer (a robot coming the other way, head on: narrow-20-w5 seed
+        3), it goes round the end of the line behind it, since it cannot cross the line's
+        discs, and comes back along its own side."""
+        fp, fm = self._side_room(n, across, rd)
+        two = self._lane_room(2.0)
+        if fp >= two or fm >= two:
+            return 0.0
+        op, om = self._narrow_lane(fp), self._narrow_lane(fm)
+        if op == 0.0 or om == 0.0:
+            return 0.0
+        way = 1.0 if along < 0 else -1.0
+        mine = (1.0 if across > 0 else -1.0) if abs(across) >= 0.5 else way
+        side = mine
+        if mine != way and self._lane_not * mine > 0:
+            side, self._lane_end = way, -way
+            trip = abs(self._end_along(a, -way)) + END_PAST
+            self._lane_rounds += math.ceil(2.0 * trip / self.hw.speed)
+        return side * (op if side > 0 else om) / self.opts.lane
+
+    def _banded(self, goal: Vec, rd: Readings, pp: Vec) -> Vec:
+        """A branch robot beside the line in a corridor too narrow for a second lane on
+        either side, whose goal is far along the line (which its parent on the path knows):
+        it comes straight out to its side's lane first and then goes along it, as a robot in
+        a lane does (``_by_lane``): slantwise,
+        the line's discs on one side and the wall on the other leave follow-the-gap no gap
+        (narrow-20-w5 seed 6: a robot beyond the max, its place 27 along, stood for good)."""
+        pm = self.heard[self.parent][0]
+        th = self.theta
+        if not pm.on_path or th is None or pm.to_min is None or pm.to_max is None:
+            return goal
+        ax, ay = turn((pm.to_max[0] - pm.to_min[0], pm.to_max[1] - pm.to_min[1]), -th)
+        norm = math.hypot(ax, ay)
+        if norm < 1e-9:
+            return goal
+        ax, ay = ax / norm, ay / norm
+        nx, ny = -ay, ax
+        along = goal[0] * ax + goal[1] * ay
+        mx, my = turn(pm.to_min, -th)  # the min from my parent, then from me
+        across = -((pp[0] + mx) * nx + (pp[1] + my) * ny)
+        if abs(along) < BAND_FAR or abs(across) < 0.5:
+            return goal
+        fp, fm = self._side_room((nx, ny), across, rd)
+        two = self._lane_room(2.0)
+        if fp >= two or fm >= two:
+            return goal
+        lane = self._narrow_lane(fp) if across > 0 else -self._narrow_lane(fm)
+        if lane == 0.0:
+            return goal
+        off = lane - across
+        if abs(off) >= END_ALIGN:
+            return (nx * off, ny * off)
+        return (ax * along + nx * off, ay * along + ny * off)
+
+    def _end_along(self, a: Vec, end: float) -> float:
+        """How far along the line (direction ``a``, own frame) the min (``end`` -1) or the
+        max (+1) is from me."""
+        e = self.to_min if end < 0 else self.to_max
+        ex, ey = turn(e, -self.theta)
+        return ex * a[0] + ey * a[1]
+
+    def _narrow_lane(self, free: float) -> float:
+        """How far off the line a lane goes on a side whose wall is ``free`` from it: the
+        usual lane where there is room, nearer where there is not, down to a disc that
+        passes the line's discs with room to spare; 0: no lane."""
+        r, c = self.hw.radius, self.p.avoidance.clearance
+        off = min(self.opts.lane, free - r - c - NARROW_SPARE)
+        return off if off >= 2.0 * r + c + NARROW_SPARE / 4 else 0.0
+
+    def _side_room(self, n: Vec, across: float, rd: Readings) -> tuple[float, float]:
+        """How far the nearest sensed boundary is from the line on its + and - sides."""
+        plus = minus = math.inf
+        for seg in rd.walls:
+            (ax, ay), (bx, by) = seg.a, seg.b
+            for t in (0.0, 0.25, 0.5, 0.75, 1.0):
+                c = across + (ax + (bx - ax) * t) * n[0] + (ay + (by - ay) * t) * n[1]
+                if c > 0:
+                    plus = min(plus, c)
+                else:
+                    minus = min(minus, -c)
+        return plus, minus
 
     def _lane_frame(self, goal: Vec) -> tuple[Vec, Vec, float, float, float] | None:
         """The line's direction and normal where I am (own frame), how far along it I am
