@@ -211,6 +211,27 @@ def test_a_robot_off_the_line_on_its_walled_side_keeps_to_that_side():
     assert straight_sorted_line(r) == ""
 
 
+@pytest.mark.parametrize(
+    "seed, why",
+    [
+        # a robot on the wrong side of the line for its way met one coming the other way
+        # head on in the one lane there is; it now goes round the end of the line behind
+        # it and comes back along its own side (rounds 95 and 259)
+        (3, "round the end"),
+        # a branch robot beyond the max, its place 27 along, went slantwise between the
+        # line's discs and the wall, where follow-the-gap found no gap, and stood for good;
+        # it now comes straight out to its side's lane first and then goes along it
+        (6, "banded"),
+    ],
+)
+def test_a_corridor_with_one_lane_a_side_forms(seed, why):
+    # narrow-20-w5: a corridor 5 wide, room for one lane either side of the line and no
+    # more; neither seed formed in 4,000 rounds before these rules. From true positions
+    r = _run("narrow/narrow-20-w5", seed=seed)
+    _no_contact(r)
+    assert straight_sorted_line(r) == "", why
+
+
 def test_a_line_through_an_obstacle_is_reported_infeasible():
     from sim.loop import Simulation
 
