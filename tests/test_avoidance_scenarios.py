@@ -232,6 +232,17 @@ def test_a_corridor_with_one_lane_a_side_forms(seed, why):
     assert straight_sorted_line(r) == "", why
 
 
+@pytest.mark.parametrize("name, seed", [("narrow/narrow-30-w6", 0), ("corridors/cor-25-w8", 3)])
+def test_a_robot_whose_way_round_the_end_is_longer_than_a_link_leaves_the_path_for_it(name, seed):
+    # with the way round the end alone (ef8baf2), its path neighbours' edges held it short
+    # of the end for good (the robot ranked 22 in cor-25-w8 seed 3 from round 200 to 4,000)
+    # and neither run formed; now it leaves the path, hangs from whoever is near on its way,
+    # and jumps back on at its slot. From true positions
+    r = _run(name, seed=seed)
+    _no_contact(r)
+    assert straight_sorted_line(r) == ""
+
+
 def test_a_line_through_an_obstacle_is_reported_infeasible():
     from sim.loop import Simulation
 

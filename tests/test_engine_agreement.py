@@ -148,6 +148,9 @@ def test_slots_rule_with_faults_options_and_walls_agrees(path, rounds):
         # branch robots kept in a band beside the line (from round 17), and a
         # failed head-on lane sent round the end of the line (rounds 95 and 259)
         ("scenarios/narrow/narrow-20-w5.yaml", 3, 300),
+        # two robots held short of the end at full link length leave the path for the way
+        # round (from about round 250) and are back on it at their slots by round 336
+        ("scenarios/narrow/narrow-30-w6.yaml", 0, 340),
     ],
 )
 def test_narrow_corridors_agree(path, seed, rounds):

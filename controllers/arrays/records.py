@@ -195,6 +195,7 @@ STATE = np.dtype(
         ("lane_rounds", np.int32),
         ("lane_side", np.float64),
         ("lane_end", np.float64),  # the end of the line I go round (-1 min, +1 max)
+        ("end_trip", np.bool_),  # off the path for that way round
         ("off_path", np.int32),
         # tugs: who held me back last round, whom I follow
         ("nheld", np.int32),

@@ -333,14 +333,18 @@ def _pin(me, L, H, ht, S, P) -> None:
         near = hypot(me.to_x, me.to_y) < DETOUR_DONE
         if me.detour == 0 or near or me.rehang >= LEAVE_AFTER:
             me.detour, me.has_to = 0, False  # there, out of time, or held with no way on
+    if me.detour == 0 and me.leaving == 0:
+        me.end_trip = False
     if me.leaving > 0:
         me.leaving -= 1
         return
     if P.shaped and closed(P.shape) and slots.fold_stuck(me, P):
         me.leaving, me.fold_wait, me.rejoin = LEAVE_ROUNDS, 0, True
         return
-    if not P.shaped and slots.fold_stuck(me, P) and me.f_active:  # shut in behind a wall
+    # shut in behind a wall, or on my way round the end of the line (``Detour._pin``)
+    if not P.shaped and slots.fold_stuck(me, P) and (me.f_active or me.lane_end != 0.0):
         me.leaving, me.fold_wait, me.rejoin = LEAVE_ROUNDS, 0, False
+        me.end_trip = not me.f_active
         return
     pi = fresh(me, L, H, ht, P, me.parent)
     pinned = False

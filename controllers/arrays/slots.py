@@ -411,12 +411,31 @@ def walled(nx: float, ny: float, across: float, walls, P, lanes: float):
 
 
 @njit(cache=True)
-def lane_frame(me, P, gx: float, gy: float):
+def ends(me, L, H):
+    """``_ends``: (found, min x, y, max x, y), the max from my parent on the path when I
+    am off it on my way round the end of the line."""
+    if not me.has_min:
+        return False, 0.0, 0.0, 0.0, 0.0
+    if me.has_max:
+        return True, me.min_x, me.min_y, me.max_x, me.max_y
+    i = find(H, me.nheard, me.parent) if me.end_trip else -1
+    if i < 0:
+        return False, 0.0, 0.0, 0.0, 0.0
+    pm = L[H[i].at]
+    if not pm.on_path or not pm.has_min or not pm.has_max:
+        return False, 0.0, 0.0, 0.0, 0.0
+    x0, y0 = me.min_x, me.min_y
+    return True, x0, y0, x0 + pm.max_x - pm.min_x, y0 + pm.max_y - pm.min_y
+
+
+@njit(cache=True)
+def lane_frame(me, L, H, P, gx: float, gy: float):
     """``_lane_frame``: (found, direction x, y, normal x, y, along, across, outside)."""
     if not P.shaped:
-        if not me.has_min or not me.has_max:
+        ok, x0, y0, x1, y1 = ends(me, L, H)
+        if not ok or not me.has_theta:
             return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-        ax, ay = turn(me.max_x - me.min_x, me.max_y - me.min_y, -me.theta)
+        ax, ay = turn(x1 - x0, y1 - y0, -me.theta)
         norm = hypot(ax, ay)
         if norm < 1e-9:
             return False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
@@ -456,7 +475,7 @@ def lane_frame(me, P, gx: float, gy: float):
 
 
 @njit(cache=True)
-def by_lane(me, P, gx: float, gy: float, walls):
+def by_lane(me, L, H, P, gx: float, gy: float, walls):
     """``_by_lane``: the way to my slot, through a lane beside the line (or the shape) when
     the straight way makes no progress."""
     d = hypot(gx, gy)
@@ -472,7 +491,7 @@ def by_lane(me, P, gx: float, gy: float, walls):
         me.lane_end = 0.0
     if me.lane_rounds <= 0:
         return gx, gy
-    ok, ax, ay, nx, ny, along, across, out = lane_frame(me, P, gx, gy)
+    ok, ax, ay, nx, ny, along, across, out = lane_frame(me, L, H, P, gx, gy)
     if not ok:
         return gx, gy
     me.lane_rounds -= 1
@@ -483,7 +502,7 @@ def by_lane(me, P, gx: float, gy: float, walls):
         side = out if not (plus if out > 0 else minus) else -out
         me.lane_side = side if me.lane_not != side else -side
     if me.lane_side == 0.0 and not P.shaped:
-        me.lane_side = corridor_lane(me, P, ax, ay, nx, ny, along, across, walls)
+        me.lane_side = corridor_lane(me, L, H, P, ax, ay, nx, ny, along, across, walls)
     if me.lane_side == 0.0:
         plus, minus = walled(nx, ny, across, walls, P, 1.0)
         mine = 1.0 if across > 0 else -1.0
@@ -509,7 +528,7 @@ def by_lane(me, P, gx: float, gy: float, walls):
         return gx, gy
     off = lane - across
     if abs(me.lane_end) == 1.0:  # along my side to past the end of the line
-        beyond = -me.lane_end * end_along(me, ax, ay, me.lane_end)
+        beyond = -me.lane_end * end_along(me, L, H, ax, ay, me.lane_end)
         if beyond < END_PAST:
             k = END_PAST + 0.5 - beyond
             return me.lane_end * ax * k, me.lane_end * ay * k
@@ -523,7 +542,7 @@ def by_lane(me, P, gx: float, gy: float, walls):
 
 
 @njit(cache=True)
-def corridor_lane(me, P, ax: float, ay: float, nx: float, ny: float, along, across, walls):
+def corridor_lane(me, L, H, P, ax: float, ay: float, nx: float, ny: float, along, across, walls):
     """``_corridor_lane``: in a corridor with no room for a second lane on either side,
     the lane to take (a signed multiple of ``lane``), or 0."""
     fp, fm = side_room(nx, ny, across, walls)
@@ -538,7 +557,7 @@ def corridor_lane(me, P, ax: float, ay: float, nx: float, ny: float, along, acro
     side = mine
     if mine != way and me.lane_not * mine > 0:
         side, me.lane_end = way, -way
-        trip = abs(end_along(me, ax, ay, -way)) + END_PAST
+        trip = abs(end_along(me, L, H, ax, ay, -way)) + END_PAST
         me.lane_rounds += math.ceil(2.0 * trip / P.speed)
     return side * (op if side > 0 else om) / P.lane
 
@@ -576,10 +595,11 @@ def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
 
 
 @njit(cache=True)
-def end_along(me, ax: float, ay: float, end: float) -> float:
+def end_along(me, L, H, ax: float, ay: float, end: float) -> float:
     """``_end_along``: how far along the line the min (``end`` -1) or max (+1) is."""
-    ex0 = me.min_x if end < 0 else me.max_x
-    ey0 = me.min_y if end < 0 else me.max_y
+    _, x0, y0, x1, y1 = ends(me, L, H)
+    ex0 = x0 if end < 0 else x1
+    ey0 = y0 if end < 0 else y1
     ex, ey = turn(ex0, ey0, -me.theta)
     return ex * ax + ey * ay
 
@@ -748,6 +768,9 @@ def _own_goal(me, L, H, ht, S, P, mep: int, px: float, py: float, lanes: bool, w
     if me.detour > 0 and me.has_to:
         return True, me.to_x, me.to_y  # shut in off the path: to where my parent was
     if me.detour > 0 and me.has_est:
+        if me.end_trip and lanes:  # round the end of the line, by the lanes as before
+            gx, gy = by_lane(me, L, H, P, me.est_x, me.est_y, walls)
+            return True, gx, gy
         return True, me.est_x, me.est_y
     ja = seen_at(me, S, me.approach) if me.approach != NONE else -1
     if ja >= 0:
@@ -763,7 +786,7 @@ def _own_goal(me, L, H, ht, S, P, mep: int, px: float, py: float, lanes: bool, w
                 return True, (px + S[jf].x) / 2, (py + S[jf].y) / 2
         if ok:
             if lanes:
-                gx, gy = by_lane(me, P, gx, gy, walls)
+                gx, gy = by_lane(me, L, H, P, gx, gy, walls)
             return True, gx, gy
         jf = seen_at(me, S, me.fparent)
         if jf < 0:

@@ -25,6 +25,15 @@ the line a path robot also leaves when it has followed a wall, held back by a tr
 and got no nearer its slot for ``FOLD_AFTER`` rounds, with its two path neighbours within
 reach of each other (so its child can take its parent): the rule of the fold below.
 
+In a corridor too narrow for a second lane, a path robot on the wrong side of the line
+goes round its end (``motion._corridor_lane``). Where that way is longer than a link, its
+path neighbours' edges hold it short of the end, at full length (narrow-30-w6 seed 0: the
+robots ranked 21 and 26, their slots 27 and 34 along the line from the min, for 3,700
+rounds). Held so, no nearer its slot for ``FOLD_AFTER`` rounds, with its path neighbours
+within reach of each other, it leaves the path as a fold does. On its detour it goes by
+the lanes as before (``_end_trip``), hanging from whoever is near; the line's direction it
+takes from its parent on the path (``motion._ends``).
+
 A branch robot can be shut in too: placed inside a U, it hangs from a parent outside,
 through the wall, and following the wall toward the opening it is held by their edge at
 full length; it steps out, the link guard pulls it back, round after round. A leaf whose
@@ -115,14 +124,19 @@ class Detour:
             if self.detour == 0 or near or self._rehang >= LEAVE_AFTER:
                 # there, out of time, or held back with no one else to hang from
                 self.detour, self._detour_to = 0, None
+        if self.detour == 0 and self.leaving == 0:
+            self._end_trip = False
         if self.leaving > 0:
             self.leaving -= 1
             return
         if self.shaped and closed(self.opts.shape) and self._fold_stuck():
             self.leaving, self._fold_wait, self.rejoin = LEAVE_ROUNDS, 0, True
             return
-        if not self.shaped and self._fold_stuck() and walled:  # shut in behind a wall
+        # shut in behind a wall, or on my way round the end of the line in a corridor too
+        # narrow for a second lane, where that way is longer than a link
+        if not self.shaped and self._fold_stuck() and (walled or self._lane_end != 0.0):
             self.leaving, self._fold_wait, self.rejoin = LEAVE_ROUNDS, 0, False
+            self._end_trip = not walled
             return
         pm = self._fresh(self.parent) if self.parent != NONE else None
         pinned = (

@@ -269,7 +269,10 @@ class Motion:
         if self.detour > 0 and self._detour_to is not None:
             return self._detour_to  # shut in off the path: on my way to where my parent was
         if self.detour > 0 and self._goal_est is not None:
-            return self._goal_est  # off the path, on my own way round to my slot
+            # off the path, on my own way round to my slot; round the end of the line, by
+            # the lanes as before
+            est = self._goal_est
+            return self._by_lane(est, rd) if self._end_trip and lanes else est
         target = self.approach
         if target != NONE and target in nb:
             if _behind_wall(nb[target], rd, self.hw.sense_range):
@@ -476,7 +479,9 @@ class Motion:
     def _end_along(self, a: Vec, end: float) -> float:
         """How far along the line (direction ``a``, own frame) the min (``end`` -1) or the
         max (+1) is from me."""
-        e = self.to_min if end < 0 else self.to_max
+        ends = self._ends()
+        assert ends is not None  # as for the lane frame, in the same round
+        e = ends[0] if end < 0 else ends[1]
         ex, ey = turn(e, -self.theta)
         return ex * a[0] + ey * a[1]
 
@@ -501,6 +506,21 @@ class Motion:
                     minus = min(minus, -c)
         return plus, minus
 
+    def _ends(self) -> tuple[Vec, Vec] | None:
+        """The vectors to the min and the max (root frame): my own on the path; off it, on
+        my way round the end of the line (``detour.py``), the max as my parent on the path
+        sees it from the min, since a branch robot learns no vector to the max."""
+        if self.to_min is None:
+            return None
+        if self.to_max is not None:
+            return self.to_min, self.to_max
+        got = self.heard.get(self.parent) if self._end_trip else None
+        pm = got[0] if got is not None else None
+        if pm is None or not pm.on_path or pm.to_min is None or pm.to_max is None:
+            return None
+        x0, y0 = self.to_min
+        return self.to_min, (x0 + pm.to_max[0] - pm.to_min[0], y0 + pm.to_max[1] - pm.to_min[1])
+
     def _lane_frame(self, goal: Vec) -> tuple[Vec, Vec, float, float, float] | None:
         """The line's direction and normal where I am (own frame), how far along it I am
         past my slot and how far off it, and which side of the normal is outside the
@@ -508,11 +528,11 @@ class Motion:
         everywhere; a shape's is the way it runs at its slot nearest me, so that a lane
         beside a ring or a square bends with it."""
         if not self.shaped:
-            if self.to_min is None or self.to_max is None:
+            ends = self._ends()
+            if ends is None or self.theta is None:
                 return None
-            ax, ay = turn(
-                (self.to_max[0] - self.to_min[0], self.to_max[1] - self.to_min[1]), -self.theta
-            )
+            (x0, y0), (x1, y1) = ends
+            ax, ay = turn((x1 - x0, y1 - y0), -self.theta)
             norm = math.hypot(ax, ay)
             if norm < 1e-9:
                 return None
