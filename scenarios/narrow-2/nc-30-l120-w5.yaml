@@ -1,0 +1,8 @@
+# A corridor 5 to 7 wide, made after the narrow-corridor rules and run once on f91bd9c (see the
+# README, "Narrow corridors").
+name: nc-30-l120-w5
+seed: 0
+world: {size: [120, 5]}
+robots: {count: 30}
+avoidance: {method: fgm}
+stop: {until: line, max_rounds: 4000}
