@@ -243,6 +243,16 @@ def test_a_robot_whose_way_round_the_end_is_longer_than_a_link_leaves_the_path_f
     assert straight_sorted_line(r) == ""
 
 
+def test_branch_robots_meeting_head_on_in_the_one_lane_a_side_form():
+    # nc-25-l120-w5 seed 4, a corridor 5 wide: two branch robots going toward the min met
+    # one going toward the max, head on in the lane on one side, and stood there for good
+    # with each branch robot keeping to its own side (ec9c18a). Now a branch robot on the
+    # other way's side, no nearer for a while, goes round the end behind it. True positions
+    r = _run("narrow-2/nc-25-l120-w5", seed=4)
+    _no_contact(r)
+    assert straight_sorted_line(r) == ""
+
+
 def test_a_line_through_an_obstacle_is_reported_infeasible():
     from sim.loop import Simulation
 

@@ -151,6 +151,8 @@ def test_slots_rule_with_faults_options_and_walls_agrees(path, rounds):
         # two robots held short of the end at full link length leave the path for the way
         # round (from about round 250) and are back on it at their slots by round 336
         ("scenarios/narrow/narrow-30-w6.yaml", 0, 340),
+        # branch robots on the other way's side go round the end (rounds 149 and 199)
+        ("scenarios/narrow-2/nc-25-l120-w5.yaml", 3, 300),
     ],
 )
 def test_narrow_corridors_agree(path, seed, rounds):

@@ -196,6 +196,9 @@ STATE = np.dtype(
         ("lane_side", np.float64),
         ("lane_end", np.float64),  # the end of the line I go round (-1 min, +1 max)
         ("end_trip", np.bool_),  # off the path for that way round
+        ("band_end", np.float64),  # as a branch robot: the end I go round (2x: crossing)
+        ("band_best", np.float64),
+        ("band_wait", np.int32),
         ("off_path", np.int32),
         # tugs: who held me back last round, whom I follow
         ("nheld", np.int32),
@@ -376,7 +379,7 @@ def new_state(sn: int, value: float, params: RobotParams) -> np.ndarray:
     r["top_v"], r["top_s"] = v, sn
     r["probe_to"], r["tug_sn"], r["following"], r["going_round"] = NONE, NONE, NONE, NONE
     r["rope_child"], r["far_since"], r["far_parent"] = NONE, -1, NONE
-    r["lane_best"] = r["lane_from"] = np.inf
+    r["lane_best"] = r["lane_from"] = r["band_best"] = np.inf
     r["f_side"], r["f_hit"], r["f_best"], r["f_following"] = 1.0, np.inf, np.inf, NONE
     r["size"], r["factor"], r["fold_best"] = 1, 1.0, np.inf
     r["stray_best"] = r["stray_last"] = np.inf

@@ -565,7 +565,8 @@ def corridor_lane(me, L, H, P, ax: float, ay: float, nx: float, ny: float, along
 @njit(cache=True)
 def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
     """``_banded``: a branch robot whose goal is far along a narrow corridor's line comes
-    straight out to its side's lane, then goes along it."""
+    straight out to its side's lane, then goes along it; on the other way's side and no
+    nearer for ``lane_rounds`` rounds, it goes round the end of the line behind it."""
     pm = L[H[find(H, me.nheard, me.parent)].at]
     if not pm.on_path or not me.has_theta or not pm.has_min or not pm.has_max:
         return gx, gy
@@ -579,12 +580,43 @@ def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
     along = gx * ax + gy * ay
     mx, my = turn(pm.min_x, pm.min_y, -th)
     across = -((px + mx) * nx + (py + my) * ny)
-    if abs(along) < BAND_FAR or abs(across) < 0.5:
+    end = me.band_end
+    if abs(along) < BAND_FAR or (abs(across) < 0.5 and abs(end) != 2.0):
+        me.band_end, me.band_best, me.band_wait = 0.0, math.inf, 0
         return gx, gy
     fp, fm = side_room(nx, ny, across, walls)
     two = lane_room(P, 2.0)
     if fp >= two or fm >= two:
+        me.band_end, me.band_best, me.band_wait = 0.0, math.inf, 0
         return gx, gy
+    d = hypot(gx, gy)
+    if d < me.band_best - P.lane_progress:
+        me.band_best, me.band_wait = d, 0
+    else:
+        me.band_wait += 1
+    way = 1.0 if along > 0 else -1.0
+    mine = 1.0 if across > 0 else -1.0
+    if end == 0.0 and mine != way and me.band_wait >= P.lane_rounds:
+        end = -way  # head on, on the other way's side: round the end behind me
+        me.band_end = end
+    if abs(end) == 1.0:
+        if end < 0:
+            ex, ey = turn(pm.min_x, pm.min_y, -th)
+        else:
+            ex, ey = turn(pm.max_x, pm.max_y, -th)
+        beyond = -end * ((px + ex) * ax + (py + ey) * ay)
+        if beyond < END_PAST:
+            k = END_PAST + 0.5 - beyond
+            return end * ax * k, end * ay * k
+        end = 2.0 * end
+        me.band_end = end
+    if abs(end) == 2.0:  # across, to the lane on my way's side
+        side = -end / 2.0
+        lane = narrow_lane(P, fp) if side > 0 else -narrow_lane(P, fm)
+        off = lane - across
+        if lane != 0.0 and abs(off) >= END_ALIGN:
+            return nx * off, ny * off
+        me.band_end, me.band_best, me.band_wait = 0.0, math.inf, 0
     lane = narrow_lane(P, fp) if across > 0 else -narrow_lane(P, fm)
     if lane == 0.0:
         return gx, gy

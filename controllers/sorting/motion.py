@@ -448,7 +448,13 @@ class Motion:
         it comes straight out to its side's lane first and then goes along it, as a robot in
         a lane does (``_by_lane``): slantwise,
         the line's discs on one side and the wall on the other leave follow-the-gap no gap
-        (narrow-20-w5 seed 6: a robot beyond the max, its place 27 along, stood for good)."""
+        (narrow-20-w5 seed 6: a robot beyond the max, its place 27 along, stood for good).
+
+        Each way keeps to its side as on the path (toward the max: +). A branch robot on
+        the other way's side keeps to it at first; no nearer its goal for ``lane_rounds``
+        rounds, it has met a robot coming the other way head on (nc-25-l120-w5 seed 4:
+        two going toward the min, one toward the max, for good), and goes round the end
+        of the line behind it, across, and on along its way's side (``_band_end``)."""
         pm = self.heard[self.parent][0]
         th = self.theta
         if not pm.on_path or th is None or pm.to_min is None or pm.to_max is None:
@@ -462,12 +468,40 @@ class Motion:
         along = goal[0] * ax + goal[1] * ay
         mx, my = turn(pm.to_min, -th)  # the min from my parent, then from me
         across = -((pp[0] + mx) * nx + (pp[1] + my) * ny)
-        if abs(along) < BAND_FAR or abs(across) < 0.5:
+        end = self._band_end
+        if abs(along) < BAND_FAR or (abs(across) < 0.5 and abs(end) != 2.0):
+            self._band_end, self._band_best, self._band_wait = 0.0, math.inf, 0
             return goal
         fp, fm = self._side_room((nx, ny), across, rd)
         two = self._lane_room(2.0)
         if fp >= two or fm >= two:
+            self._band_end, self._band_best, self._band_wait = 0.0, math.inf, 0
             return goal
+        d = math.hypot(goal[0], goal[1])
+        if d < self._band_best - self.opts.lane_progress:
+            self._band_best, self._band_wait = d, 0
+        else:
+            self._band_wait += 1
+        way = 1.0 if along > 0 else -1.0  # toward the max: the + side, as on the path
+        mine = 1.0 if across > 0 else -1.0
+        if end == 0.0 and mine != way and self._band_wait >= self.opts.lane_rounds:
+            # on the other way's side, and no nearer: head on with a robot coming the other
+            # way. Round the end of the line behind me, as a path robot goes
+            end = self._band_end = -way
+        if abs(end) == 1.0:
+            ex, ey = turn(pm.to_min if end < 0 else pm.to_max, -th)
+            beyond = -end * ((pp[0] + ex) * ax + (pp[1] + ey) * ay)
+            if beyond < END_PAST:
+                k = END_PAST + 0.5 - beyond
+                return (end * ax * k, end * ay * k)
+            end = self._band_end = 2.0 * end
+        if abs(end) == 2.0:  # across, to the lane on my way's side
+            side = -end / 2.0
+            lane = self._narrow_lane(fp) if side > 0 else -self._narrow_lane(fm)
+            off = lane - across
+            if lane != 0.0 and abs(off) >= END_ALIGN:
+                return (nx * off, ny * off)
+            self._band_end, self._band_best, self._band_wait = 0.0, math.inf, 0
         lane = self._narrow_lane(fp) if across > 0 else -self._narrow_lane(fm)
         if lane == 0.0:
             return goal
