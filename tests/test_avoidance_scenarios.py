@@ -23,6 +23,13 @@ def _no_contact(r: dict) -> None:
     assert r["tree_breaks"] == 0 and r["disconnections"] == 0 and r["tree_violations"] == 0
 
 
+def _straight_without_contact(r: dict) -> None:
+    """The run touched nothing and ended on a straight sorted line, from true positions."""
+    _no_contact(r)
+    why = straight_sorted_line(r)
+    assert not why, why
+
+
 RUNS = [(n, seed) for n in (15, 30, 45, 60) for seed in range(10)]
 
 
@@ -31,9 +38,7 @@ def test_the_default_rule_ends_on_a_straight_sorted_line(n, seed):
     # checked from the final positions alone (tests/physical.py), not from any belief of
     # the controllers, nor from the simulator's own line measures
     r = _run(f"paper-{n}", seed)
-    _no_contact(r)
-    why = straight_sorted_line(r)
-    assert not why, why
+    _straight_without_contact(r)
     assert r["converged"] and r["line"]["formed"]
     # and the line is where the min and the max started: they never move (SPEC §4.3)
     start = Simulation(sc.load(f"scenarios/paper-{n}.yaml").with_overrides(seed=seed))
@@ -78,9 +83,7 @@ def test_robots_passing_both_ways_beside_a_line_along_a_wall_take_two_lanes():
     on its free side: four robots each way met head on and stood 2 to 4 off the line for
     good. Now the way whose side is walled takes a second lane out."""
     r = _run("checks-4/corridor-60-long", 1)
-    _no_contact(r)
-    why = straight_sorted_line(r)
-    assert not why, why
+    _straight_without_contact(r)
 
 
 def test_a_robot_back_from_its_way_round_the_u_finds_its_place_on_the_path_moved_on():
@@ -89,9 +92,7 @@ def test_a_robot_back_from_its_way_round_the_u_finds_its_place_on_the_path_moved
     line formed at round 3,607. It goes on as a branch robot after as long as a jump
     back takes, and the line forms at round 2,218."""
     r = _run("checks-4/u-trap-32-48x30", 3, max_rounds=2600)
-    _no_contact(r)
-    why = straight_sorted_line(r)
-    assert not why, why
+    _straight_without_contact(r)
 
 
 def test_random_placement_keeps_clear_of_obstacles():
@@ -112,9 +113,7 @@ def test_random_placement_keeps_clear_of_obstacles():
 def test_the_default_rule_on_seeds_no_rule_was_tuned_on(n, seed):
     # seeds far from the 0-39 that the rules were developed and measured on
     r = _run(f"paper-{n}", seed)
-    _no_contact(r)
-    why = straight_sorted_line(r)
-    assert not why, why
+    _straight_without_contact(r)
 
 
 def _centre_disc(seed: int, n: int = 30, radius: float = 8, y: float = 50) -> sc.Scenario:
@@ -197,8 +196,7 @@ def test_a_corridor_whose_line_ran_into_a_notch_forms():
     # the notch between two line discs, stood still from round 1,000 to 4,000 (see
     # test_fgm); read from the true positions: straight, sorted, no contact
     r = _run("corridors/cor-25-w8", seed=15)
-    _no_contact(r)
-    assert straight_sorted_line(r) == ""
+    _straight_without_contact(r)
 
 
 def test_a_robot_off_the_line_on_its_walled_side_keeps_to_that_side():
@@ -207,29 +205,27 @@ def test_a_robot_off_the_line_on_its_walled_side_keeps_to_that_side():
     # cannot cross, and stood for good (narrow-20-w5 seed 6, from round 1,500 on); it now
     # takes the lane on its own side. Seed 1 formed only with that (round 572)
     r = _run("narrow/narrow-20-w5", seed=1)
-    _no_contact(r)
-    assert straight_sorted_line(r) == ""
+    _straight_without_contact(r)
 
 
 @pytest.mark.parametrize(
-    "seed, why",
+    "seed",
     [
         # a robot on the wrong side of the line for its way met one coming the other way
         # head on in the one lane there is; it now goes round the end of the line behind
         # it and comes back along its own side (rounds 95 and 259)
-        (3, "round the end"),
+        pytest.param(3, id="round the end"),
         # a branch robot beyond the max, its place 27 along, went slantwise between the
         # line's discs and the wall, where follow-the-gap found no gap, and stood for good;
         # it now comes straight out to its side's lane first and then goes along it
-        (6, "banded"),
+        pytest.param(6, id="banded"),
     ],
 )
-def test_a_corridor_with_one_lane_a_side_forms(seed, why):
+def test_a_corridor_with_one_lane_a_side_forms(seed):
     # narrow-20-w5: a corridor 5 wide, room for one lane either side of the line and no
     # more; neither seed formed in 4,000 rounds before these rules. From true positions
     r = _run("narrow/narrow-20-w5", seed=seed)
-    _no_contact(r)
-    assert straight_sorted_line(r) == "", why
+    _straight_without_contact(r)
 
 
 @pytest.mark.parametrize("name, seed", [("narrow/narrow-30-w6", 0), ("corridors/cor-25-w8", 3)])
@@ -239,8 +235,7 @@ def test_a_robot_whose_way_round_the_end_is_longer_than_a_link_leaves_the_path_f
     # and neither run formed; now it leaves the path, hangs from whoever is near on its way,
     # and jumps back on at its slot. From true positions
     r = _run(name, seed=seed)
-    _no_contact(r)
-    assert straight_sorted_line(r) == ""
+    _straight_without_contact(r)
 
 
 def test_branch_robots_meeting_head_on_in_the_one_lane_a_side_form():
@@ -249,8 +244,7 @@ def test_branch_robots_meeting_head_on_in_the_one_lane_a_side_form():
     # with each branch robot keeping to its own side (ec9c18a). Now a branch robot on the
     # other way's side, no nearer for a while, goes round the end behind it. True positions
     r = _run("narrow-2/nc-25-l120-w5", seed=4)
-    _no_contact(r)
-    assert straight_sorted_line(r) == ""
+    _straight_without_contact(r)
 
 
 def test_a_line_through_an_obstacle_is_reported_infeasible():
@@ -276,9 +270,7 @@ def test_a_line_through_an_obstacle_is_reported_infeasible():
 )
 def test_a_random_swarm_around_a_central_disc_forms_its_line(seed, n, radius, y):
     r = run(_centre_disc(seed, n, radius, y).with_overrides(**{"stop.until": "line"})).to_dict()
-    _no_contact(r)
-    why = straight_sorted_line(r)
-    assert not why, why
+    _straight_without_contact(r)
 
 
 def test_a_robot_behind_an_obstacle_is_not_pinned_by_the_max():
@@ -297,9 +289,7 @@ def _forms_with_the_ends_still(s: sc.Scenario) -> dict:
     moved, with no contact."""
     start = Simulation(s).positions_by_id()
     r = run(s).to_dict()
-    _no_contact(r)
-    why = straight_sorted_line(r)
-    assert not why, why
+    _straight_without_contact(r)
     assert r["line"]["formed"] and ends_moved(r, start) < 1e-6
     return r
 

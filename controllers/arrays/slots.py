@@ -529,9 +529,9 @@ def by_lane(me, L, H, P, gx: float, gy: float, walls):
     off = lane - across
     if abs(me.lane_end) == 1.0:  # along my side to past the end of the line
         beyond = -me.lane_end * end_along(me, L, H, ax, ay, me.lane_end)
-        if beyond < END_PAST:
-            k = END_PAST + 0.5 - beyond
-            return me.lane_end * ax * k, me.lane_end * ay * k
+        going, sx, sy = past_end(me.lane_end, beyond, ax, ay)
+        if going:
+            return sx, sy
         me.lane_end *= 2.0
     if me.lane_end != 0.0 or abs(lane) < P.lane - 1e-9:  # across into the lane, then along
         if abs(off) >= END_ALIGN:
@@ -545,9 +545,8 @@ def by_lane(me, L, H, P, gx: float, gy: float, walls):
 def corridor_lane(me, L, H, P, ax: float, ay: float, nx: float, ny: float, along, across, walls):
     """``_corridor_lane``: in a corridor with no room for a second lane on either side,
     the lane to take (a signed multiple of ``lane``), or 0."""
-    fp, fm = side_room(nx, ny, across, walls)
-    two = lane_room(P, 2.0)
-    if fp >= two or fm >= two:
+    one, fp, fm = one_lane_a_side(P, nx, ny, across, walls)
+    if not one:
         return 0.0
     op, om = narrow_lane(P, fp), narrow_lane(P, fm)
     if op == 0.0 or om == 0.0:
@@ -582,12 +581,11 @@ def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
     across = -((px + mx) * nx + (py + my) * ny)
     end = me.band_end
     if abs(along) < BAND_FAR or (abs(across) < 0.5 and abs(end) != 2.0):
-        me.band_end, me.band_best, me.band_wait = 0.0, math.inf, 0
+        band_reset(me)
         return gx, gy
-    fp, fm = side_room(nx, ny, across, walls)
-    two = lane_room(P, 2.0)
-    if fp >= two or fm >= two:
-        me.band_end, me.band_best, me.band_wait = 0.0, math.inf, 0
+    one, fp, fm = one_lane_a_side(P, nx, ny, across, walls)
+    if not one:
+        band_reset(me)
         return gx, gy
     d = hypot(gx, gy)
     if d < me.band_best - P.lane_progress:
@@ -605,9 +603,9 @@ def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
         else:
             ex, ey = turn(pm.max_x, pm.max_y, -th)
         beyond = -end * ((px + ex) * ax + (py + ey) * ay)
-        if beyond < END_PAST:
-            k = END_PAST + 0.5 - beyond
-            return end * ax * k, end * ay * k
+        going, sx, sy = past_end(end, beyond, ax, ay)
+        if going:
+            return sx, sy
         end = 2.0 * end
         me.band_end = end
     if abs(end) == 2.0:  # across, to the lane on my way's side
@@ -616,7 +614,7 @@ def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
         off = lane - across
         if lane != 0.0 and abs(off) >= END_ALIGN:
             return nx * off, ny * off
-        me.band_end, me.band_best, me.band_wait = 0.0, math.inf, 0
+        band_reset(me)
     lane = narrow_lane(P, fp) if across > 0 else -narrow_lane(P, fm)
     if lane == 0.0:
         return gx, gy
@@ -624,6 +622,30 @@ def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
     if abs(off) >= END_ALIGN:
         return nx * off, ny * off
     return ax * along + nx * off, ay * along + ny * off
+
+
+@njit(cache=True)
+def band_reset(me) -> None:
+    """``_band_reset``: no way round the end."""
+    me.band_end, me.band_best, me.band_wait = 0.0, math.inf, 0
+
+
+@njit(cache=True)
+def one_lane_a_side(P, nx: float, ny: float, across: float, walls):
+    """``_one_lane_a_side``: (whether neither side has room for a second lane, room on
+    the + side, room on the - side)."""
+    fp, fm = side_room(nx, ny, across, walls)
+    two = lane_room(P, 2.0)
+    return not (fp >= two or fm >= two), fp, fm
+
+
+@njit(cache=True)
+def past_end(end: float, beyond: float, ax: float, ay: float):
+    """``_past_end``: (still going, the step toward ``END_PAST`` beyond the end)."""
+    if beyond >= END_PAST:
+        return False, 0.0, 0.0
+    k = END_PAST + 0.5 - beyond
+    return True, end * ax * k, end * ay * k
 
 
 @njit(cache=True)

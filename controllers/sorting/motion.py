@@ -40,6 +40,15 @@ END_ALIGN = 0.1  # and how near its lane it comes before it goes along it
 BAND_FAR = 3.0  # a branch robot whose goal is this far along a narrow corridor's line goes by lane
 
 
+def _past_end(end: float, beyond: float, a: Vec) -> Vec | None:
+    """The step along the line (direction ``a``) toward ``END_PAST`` beyond its end ``end``
+    (-1 the min, +1 the max), for a robot ``beyond`` past it; None once that far."""
+    if beyond >= END_PAST:
+        return None
+    k = END_PAST + 0.5 - beyond
+    return (end * a[0] * k, end * a[1] * k)
+
+
 class Motion:
     """Mixed into ``SortingController`` (``controller.py``), whose state it reads and writes."""
 
@@ -399,9 +408,9 @@ class Motion:
         off = lane - across
         if abs(self._lane_end) == 1.0:  # along my side to past the end of the line
             beyond = -self._lane_end * self._end_along((ax, ay), self._lane_end)
-            if beyond < END_PAST:
-                k = END_PAST + 0.5 - beyond
-                return (self._lane_end * ax * k, self._lane_end * ay * k)
+            step = _past_end(self._lane_end, beyond, (ax, ay))
+            if step is not None:
+                return step
             self._lane_end *= 2.0
         if self._lane_end != 0.0 or abs(lane) < self.opts.lane - 1e-9:
             # then straight across into the lane, and only then along it: a lane nearer
@@ -426,10 +435,10 @@ class Motion:
         brought it no nearer (a robot coming the other way, head on: narrow-20-w5 seed
         3), it goes round the end of the line behind it, since it cannot cross the line's
         discs, and comes back along its own side."""
-        fp, fm = self._side_room(n, across, rd)
-        two = self._lane_room(2.0)
-        if fp >= two or fm >= two:
+        room = self._one_lane_a_side(n, across, rd)
+        if room is None:
             return 0.0
+        fp, fm = room
         op, om = self._narrow_lane(fp), self._narrow_lane(fm)
         if op == 0.0 or om == 0.0:
             return 0.0
@@ -470,13 +479,13 @@ class Motion:
         across = -((pp[0] + mx) * nx + (pp[1] + my) * ny)
         end = self._band_end
         if abs(along) < BAND_FAR or (abs(across) < 0.5 and abs(end) != 2.0):
-            self._band_end, self._band_best, self._band_wait = 0.0, math.inf, 0
+            self._band_reset()
             return goal
-        fp, fm = self._side_room((nx, ny), across, rd)
-        two = self._lane_room(2.0)
-        if fp >= two or fm >= two:
-            self._band_end, self._band_best, self._band_wait = 0.0, math.inf, 0
+        room = self._one_lane_a_side((nx, ny), across, rd)
+        if room is None:
+            self._band_reset()
             return goal
+        fp, fm = room
         d = math.hypot(goal[0], goal[1])
         if d < self._band_best - self.opts.lane_progress:
             self._band_best, self._band_wait = d, 0
@@ -491,9 +500,9 @@ class Motion:
         if abs(end) == 1.0:
             ex, ey = turn(pm.to_min if end < 0 else pm.to_max, -th)
             beyond = -end * ((pp[0] + ex) * ax + (pp[1] + ey) * ay)
-            if beyond < END_PAST:
-                k = END_PAST + 0.5 - beyond
-                return (end * ax * k, end * ay * k)
+            step = _past_end(end, beyond, (ax, ay))
+            if step is not None:
+                return step
             end = self._band_end = 2.0 * end
         if abs(end) == 2.0:  # across, to the lane on my way's side
             side = -end / 2.0
@@ -501,7 +510,7 @@ class Motion:
             off = lane - across
             if lane != 0.0 and abs(off) >= END_ALIGN:
                 return (nx * off, ny * off)
-            self._band_end, self._band_best, self._band_wait = 0.0, math.inf, 0
+            self._band_reset()
         lane = self._narrow_lane(fp) if across > 0 else -self._narrow_lane(fm)
         if lane == 0.0:
             return goal
@@ -509,6 +518,17 @@ class Motion:
         if abs(off) >= END_ALIGN:
             return (nx * off, ny * off)
         return (ax * along + nx * off, ay * along + ny * off)
+
+    def _band_reset(self) -> None:
+        """A branch robot out of the band, or across on its way's side: no way round."""
+        self._band_end, self._band_best, self._band_wait = 0.0, math.inf, 0
+
+    def _one_lane_a_side(self, n: Vec, across: float, rd: Readings) -> tuple[float, float] | None:
+        """The room from the line to the nearest boundary on its + and - sides, where
+        neither leaves room for a second lane; None where one does."""
+        fp, fm = self._side_room(n, across, rd)
+        two = self._lane_room(2.0)
+        return None if fp >= two or fm >= two else (fp, fm)
 
     def _end_along(self, a: Vec, end: float) -> float:
         """How far along the line (direction ``a``, own frame) the min (``end`` -1) or the
