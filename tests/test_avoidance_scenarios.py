@@ -95,6 +95,22 @@ def test_a_robot_back_from_its_way_round_the_u_finds_its_place_on_the_path_moved
     _straight_without_contact(r)
 
 
+@pytest.mark.parametrize(
+    "name, seed",
+    [("checks-5/between-36-two-walls", 2), ("checks-5/lostmin-60-lossy-delay", 1)],
+)
+def test_held_out_mixed_faults_end_on_a_straight_sorted_line(name, seed):
+    """Two of the fifth set, made before any change to the rules and run once on them:
+    the swarm above two staggered walls with its ends below them, and 60 robots whose
+    min is lost at round 150 on a bus that drops and delays. The parent pointers are not
+    one tree while a new min is elected (44 rounds of this run), so of the run's own
+    counts only the contacts are held to zero here."""
+    r = _run(name, seed)
+    assert r["contacts"] == {"robot_robot": 0, "robot_obstacle": 0}
+    why = straight_sorted_line(r)
+    assert not why, why
+
+
 def test_random_placement_keeps_clear_of_obstacles():
     s = sc.from_dict(
         {
