@@ -566,7 +566,10 @@ def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
     """``_banded``: a branch robot whose goal is far along a narrow corridor's line comes
     straight out to its side's lane, then goes along it; on the other way's side and no
     nearer for ``lane_rounds`` rounds, it goes round the end of the line behind it."""
-    pm = L[H[find(H, me.nheard, me.parent)].at]
+    i = find(H, me.nheard, me.parent)
+    if i < 0:
+        return gx, gy
+    pm = L[H[i].at]
     if not pm.on_path or not me.has_theta or not pm.has_min or not pm.has_max:
         return gx, gy
     th = me.theta

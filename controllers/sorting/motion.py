@@ -464,9 +464,10 @@ class Motion:
         rounds, it has met a robot coming the other way head on (nc-25-l120-w5 seed 4:
         two going toward the min, one toward the max, for good), and goes round the end
         of the line behind it, across, and on along its way's side (``_band_end``)."""
-        pm = self.heard[self.parent][0]
+        got = self.heard.get(self.parent)
+        pm = got[0] if got is not None else None
         th = self.theta
-        if not pm.on_path or th is None or pm.to_min is None or pm.to_max is None:
+        if pm is None or not pm.on_path or th is None or pm.to_min is None or pm.to_max is None:
             return goal
         ax, ay = turn((pm.to_max[0] - pm.to_min[0], pm.to_max[1] - pm.to_min[1]), -th)
         norm = math.hypot(ax, ay)
