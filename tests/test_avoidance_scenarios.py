@@ -111,6 +111,17 @@ def test_held_out_mixed_faults_end_on_a_straight_sorted_line(name, seed):
     assert not why, why
 
 
+def test_a_min_lost_before_the_election_ends_still_ends_on_a_straight_sorted_line():
+    """From the sixth set: the min removed at round 20, before its go. Before the root's
+    heartbeat in the election (``election._root_gone``) no seed of the file got past the
+    election in 4,000 rounds; checked here from true positions, with no contact."""
+    r = _run("checks-6/lostmin-40-early", 1)
+    assert r["election_round"] is not None and r["election_round"] > 20
+    assert r["contacts"] == {"robot_robot": 0, "robot_obstacle": 0}
+    why = straight_sorted_line(r)
+    assert not why, why
+
+
 def test_random_placement_keeps_clear_of_obstacles():
     s = sc.from_dict(
         {

@@ -51,6 +51,22 @@ def test_lost_root_leads_to_a_new_election_of_the_smallest_live_robot():
     assert swarm.parents()[1] == -1 and is_one_tree(swarm.parents())
 
 
+def test_a_root_lost_before_its_go_is_missed_and_the_smallest_live_robot_elected():
+    # the min's key had reached everyone, and no go yet: it went on being offered a hop
+    # farther every round (count to infinity), and nobody ever went
+    swarm = HandSwarm(ROBOTS)  # no tree given: the election runs
+    for _ in range(3):
+        swarm.step()
+    ctrl = swarm.ctrl
+    assert all(c.root == ctrl[0].key and not c.go for c in ctrl.values())
+    _remove(swarm, 0)
+    for _ in range(150):  # before the go, the dead key's offers may loop: no check there
+        swarm.step()
+    assert all(c.epoch == 1 and c.go for c in ctrl.values())
+    assert all(c.root == ctrl[1].key for c in ctrl.values())
+    assert swarm.parents()[1] == -1 and is_one_tree(swarm.parents())
+
+
 def test_newcomer_joins_the_nearest_robot_that_goes():
     swarm = HandSwarm(ROBOTS, PARENTS)
     for _ in range(5):

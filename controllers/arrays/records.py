@@ -148,6 +148,8 @@ STATE = np.dtype(
         ("lagging", np.bool_),
         ("fresh_seq", np.int32),
         ("fresh_round", np.int32),
+        ("beat_best", np.int32),
+        ("beat_round", np.int32),
         ("hold", np.int32),
         ("go_round", np.int32),
         # line-of-sight rule

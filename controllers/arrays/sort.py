@@ -213,6 +213,7 @@ def restart(me, P, epoch: int) -> None:
     me.has_to = False
     me.sight, me.sight_wait = P.line_of_sight, 0
     me.seq = me.fresh_seq = 0
+    me.beat_best, me.beat_round = 0, me.round
     me.stale = False
     me.fresh_round = me.round
     me.hold = me.round + 2
@@ -335,7 +336,7 @@ def join(me, L, H, ht, S, P, mep: int) -> bool:
 def elect(me, L, H, ht, S, P, mep: int) -> None:
     pi = msg(me, L, H, me.parent, mep)
     if pi >= 0 and L[H[pi].at].go and my_root(me, L[H[pi].at]):
-        me.go = True
+        me.go, me.seq = True, 0
         return
     lost = pi < 0 or ht[pi] < me.round - P.fresh_rounds
     if lost and join(me, L, H, ht, S, P, mep):
@@ -357,11 +358,15 @@ def elect(me, L, H, ht, S, P, mep: int) -> None:
             cv == bv and (cs < bs or (cs == bs and (cd < bd or (cd == bd and sn < bsn))))
         ):
             bv, bs, bd, bsn = cv, cs, cd, sn
+    new_root = bv != me.root_v or bs != me.root_s
     if bv != me.root_v or bs != me.root_s or bd != me.dist or bsn != me.parent:
         me.root_v, me.root_s, me.dist, me.parent = bv, bs, bd, bsn
         me.stable = 0
     else:
         me.stable += 1
+    if root_gone(me, L, H, P, mep, new_root):
+        restart(me, P, me.epoch + 1)
+        return
     agree = not me.lagging
     sv, ss = me.key_v, me.sn
     kids_complete = True
@@ -385,10 +390,25 @@ def elect(me, L, H, ht, S, P, mep: int) -> None:
     aligned = me.has_theta or not P.slots  # slots: frames aligned first
     me.complete = agree and aligned and me.stable >= P.settle_rounds and kids_complete
     if me.parent == NONE and me.complete and heard > 0:
-        me.go = True
+        me.go, me.seq = True, 0
         me.gmax_v, me.gmax_s = me.sub_v, me.sub_s
         if P.shaped:
             me.count = me.size  # every subtree reported complete with its size
+
+
+@njit(cache=True)
+def root_gone(me, L, H, P, mep: int, new_root: bool) -> bool:
+    """``Election._root_gone``: the root's heartbeat has stopped during the election."""
+    if me.parent == NONE:
+        me.seq += 1
+    else:
+        pi = msg(me, L, H, me.parent, mep)
+        if pi >= 0:
+            me.seq = L[H[pi].at].seq
+    if new_root or me.seq > me.beat_best:
+        me.beat_best, me.beat_round = me.seq, me.round
+    silent = me.round - me.beat_round
+    return me.parent != NONE and silent > P.stale_rounds + P.neighbour_timeout
 
 
 # ----------------------------------------------------------- feedback tree

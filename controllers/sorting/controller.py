@@ -83,6 +83,8 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self.lagging = False  # a neighbour is still in an older epoch
         self._fresh_seq = 0
         self._fresh_round = 0
+        self._beat_best = 0  # the election: the highest seq the root has sent me
+        self._beat_round = 0  # and the round it came (``election._root_gone``)
         self._hold = 0  # after a restart, choose no parent before this round
         # slots rule: what I know of the path beyond my sensors, passed along it
         self.slots = self.opts.rule == "slots"

@@ -40,6 +40,7 @@ class Recovery:
         self._detour_to = None
         self._sight, self._sight_wait = self.opts.line_of_sight, 0
         self.seq = self._fresh_seq = 0
+        self._beat_best, self._beat_round = 0, self.round
         self.stale = False
         self._fresh_round = self.round
         # I may still be coasting from my last step: a parent chosen now could end up just
