@@ -121,7 +121,9 @@ class BoundaryFollower:
         on its detour off the path, which hangs from a parent chosen for being near, not
         for being on its way; a path robot's neighbours come round to it instead).
         """
-        keep = self.taut_keep if taut else self.keep
+        # the kept distances are a disc of radius 0.5's, in body lengths
+        body = 2.0 * params.hardware.radius
+        keep = (self.taut_keep if taut else self.keep) * body
         dist = math.hypot(*aim)
         wall = _nearest_wall_point(readings)
         if not self.active:
@@ -129,9 +131,9 @@ class BoundaryFollower:
                 self.best, self.waited = dist, 0
             else:
                 self.waited += 1
-            near = wall is not None and wall[1] < self.keep + params.hardware.speed
+            near = wall is not None and wall[1] < self.keep * body + params.hardware.speed
             patient = tether or self.waited >= self.patience
-            if not (near and patient and dist > 1.0):
+            if not (near and patient and dist > body):
                 return None
             if not ray_hits_wall(aim, readings, BEHIND, params.hardware.sense_range):
                 # the straight way crosses no wall (it may run beside one: a line along a

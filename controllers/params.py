@@ -7,7 +7,7 @@ is a fact about the robot, ``p.sorting.handshake_timeout`` a choice of the rule.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from typing import Any
 
 
@@ -58,6 +58,17 @@ class SortingParams:
     # or a ring, square or spiral anchored at the min, slots ``spacing`` apart (slots rule)
     shape: str = "line"
     spacing: float = 1.2
+
+    def for_body(self, radius: float) -> SortingParams:
+        """The rule's lengths for a robot of ``radius``: they were measured on robots of
+        radius 0.5 (a body length of 1), and a lane 1.6 off the line is no lane for a disc
+        of radius 1, whose neighbours on the line fill 2.1 of it (``BODY_LENGTHS``)."""
+        body = 2.0 * radius
+        return replace(self, **{f: getattr(self, f) * body for f in BODY_LENGTHS})
+
+
+# the rule's lengths that scale with a robot's body (``SortingParams.for_body``)
+BODY_LENGTHS = ("standoff_extra", "beside", "lane", "seek")
 
 
 @dataclass(frozen=True, slots=True)

@@ -98,7 +98,7 @@ class Simulation:
                 rule=s.sorting.rule,
                 shape=s.formation.shape,
                 spacing=s.spacing,
-            ),
+            ).for_body(r.radius),
             AvoidanceParams(clearance=s.avoidance.margin),
         )
         self.world = World(

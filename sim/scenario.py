@@ -337,9 +337,11 @@ def _check_physics(s: Scenario, source: str) -> None:
 
 
 def _check_orca(s: Scenario, source: str) -> None:
-    """ORCA may only count the discs a robot senses."""
+    """ORCA may only count the discs a robot senses. Only a run of ORCA is held to it: a
+    file for follow-the-gap with a short sensing range was refused over a default it does
+    not use (``with_overrides`` checks again when a run switches to ORCA)."""
     o = s.avoidance.orca
-    if o.neighbor_dist > s.robots.sense_range:
+    if s.avoidance.method == "orca" and o.neighbor_dist > s.robots.sense_range:
         raise ScenarioError(
             source,
             f"{o.neighbor_dist:g} is beyond robots.sense_range ({s.robots.sense_range:g}): "

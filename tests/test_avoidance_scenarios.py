@@ -122,6 +122,16 @@ def test_a_min_lost_before_the_election_ends_still_ends_on_a_straight_sorted_lin
     assert not why, why
 
 
+def test_a_narrow_corridor_at_twice_its_size_ends_on_a_straight_sorted_line():
+    """narrow-2's corridor 5 wide with 30 robots, everything doubled (radius 1, a corridor
+    10 wide): with lanes 1.6 off the line, less than the 2.15 a disc of radius 1 needs
+    to pass its line's discs, no seed of 0-3 formed. From true positions, no disc overlapping."""
+    r = _run("bodies/nc-30-l120-w5-x2", 0)
+    _no_contact(r)
+    why = straight_sorted_line(r, tolerance=1.0, radius=1.0)
+    assert not why, why
+
+
 def test_random_placement_keeps_clear_of_obstacles():
     s = sc.from_dict(
         {

@@ -102,3 +102,14 @@ def test_bad_orca_parameters_name_their_key(over, key):
     with pytest.raises(ScenarioError) as e:
         sc.from_dict(doc, source="t.yaml")
     assert e.value.key == key and str(e.value).startswith("t.yaml: ")
+
+
+def test_a_short_sensing_range_is_refused_only_for_a_run_of_orca():
+    # ORCA's neighbour distance (5 by default) may not pass the sensing range; a file for
+    # follow-the-gap with a sensing range of 3 was refused over that unused default
+    doc = {"robots": {"count": 5, "sense_range": 3.0}, "avoidance": {"method": "fgm"}}
+    s = sc.from_dict(doc, source="t.yaml")
+    assert s.robots.sense_range == 3.0
+    with pytest.raises(ScenarioError) as e:
+        s.with_overrides(**{"avoidance.method": "orca"})
+    assert e.value.key == "avoidance.orca.neighbor_dist"

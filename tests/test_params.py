@@ -2,7 +2,7 @@
 
 import pytest
 
-from controllers.params import RobotParams
+from controllers.params import BODY_LENGTHS, RobotParams, SortingParams
 from sim import scenario as sc
 from sim.loop import Simulation
 
@@ -29,3 +29,13 @@ def test_line_of_sight_is_a_sorting_parameter(doc, sight):
     s = sc.from_dict({"robots": {"count": 6}, "world": {"size": [30, 30]}, **doc})
     assert s.line_of_sight is sight
     assert Simulation(s).params.sorting.line_of_sight is sight
+
+
+def test_the_rule_s_lengths_grow_with_the_robot_s_body():
+    # measured on discs of radius 0.5: those keep them to the bit
+    assert SortingParams().for_body(0.5) == SortingParams()
+    big = SortingParams().for_body(1.0)
+    for name in BODY_LENGTHS:
+        assert getattr(big, name) == 2 * getattr(SortingParams(), name)
+    s = sc.from_dict({"robots": {"count": 6, "radius": 1.0}, "world": {"size": [40, 40]}})
+    assert Simulation(s).params.sorting.lane == 2 * SortingParams().lane

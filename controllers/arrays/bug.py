@@ -91,7 +91,8 @@ def follow(
     me, ax: float, ay: float, walls, P, tether: bool, held: bool, taut: bool, may_turn: bool
 ):
     """``BoundaryFollower.step``: (found, step x, step y)."""
-    keep = TAUT_KEEP if taut else KEEP
+    body = 2.0 * P.radius
+    keep = (TAUT_KEEP if taut else KEEP) * body
     dist = hypot(ax, ay)
     w, wx, wy, wd = _nearest(walls)
     if not me.f_active:
@@ -99,9 +100,9 @@ def follow(
             me.f_best, me.f_waited = dist, 0
         else:
             me.f_waited += 1
-        near = w >= 0 and wd < KEEP + P.speed
+        near = w >= 0 and wd < KEEP * body + P.speed
         patient = tether or me.f_waited >= PATIENCE
-        if not (near and patient and dist > 1.0):
+        if not (near and patient and dist > body):
             return False, 0.0, 0.0
         if not ray_hits_wall(ax, ay, walls, BEHIND, P.sense_range):
             return False, 0.0, 0.0

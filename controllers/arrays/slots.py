@@ -392,7 +392,7 @@ def slot_goal(me, P):
 @njit(cache=True)
 def lane_room(P, lanes: float) -> float:
     """``_lane_room``: how far off a wall must be for ``lanes`` lanes beside the line."""
-    return lanes * P.lane + P.radius + P.clearance + 0.3
+    return lanes * P.lane + P.radius + P.clearance + 0.3 * (2.0 * P.radius)
 
 
 @njit(cache=True)
@@ -483,7 +483,7 @@ def by_lane(me, L, H, P, gx: float, gy: float, walls):
         me.lane_best, me.lane_wait = d, 0
     else:
         me.lane_wait += 1
-    if me.lane_rounds == 0 and me.lane_wait >= P.lane_patience and d > 1.0:
+    if me.lane_rounds == 0 and me.lane_wait >= P.lane_patience and d > 2.0 * P.radius:
         failed = d > me.lane_from - P.lane_progress
         me.lane_not = me.lane_side if failed else 0.0
         me.lane_from = d
@@ -506,7 +506,8 @@ def by_lane(me, L, H, P, gx: float, gy: float, walls):
     if me.lane_side == 0.0:
         plus, minus = walled(nx, ny, across, walls, P, 1.0)
         mine = 1.0 if across > 0 else -1.0
-        if plus != minus and abs(across) >= 0.5 and (plus if mine > 0 else minus):
+        walled_off = abs(across) >= 0.5 * (2.0 * P.radius)
+        if plus != minus and walled_off and (plus if mine > 0 else minus):
             me.lane_side = mine  # off the line on the walled side: no way across it
         elif plus != minus:  # a lane against a wall would be no lane at all
             me.lane_side = -1.0 if plus else 1.0
@@ -517,27 +518,27 @@ def by_lane(me, L, H, P, gx: float, gy: float, walls):
                     me.lane_side *= 2.0
         elif me.lane_not != 0.0:
             me.lane_side = -me.lane_not
-        elif abs(across) < 0.5:
+        elif abs(across) < 0.5 * (2.0 * P.radius):
             me.lane_side = 1.0 if along < 0 else -1.0
         else:
             me.lane_side = 1.0 if across > 0 else -1.0
     lane = me.lane_side * P.lane
-    if abs(along) < 0.3:
+    if abs(along) < 0.3 * (2.0 * P.radius):
         me.lane_rounds, me.lane_end = 0, 0.0
         me.lane_best, me.lane_wait = d, 0
         return gx, gy
     off = lane - across
     if abs(me.lane_end) == 1.0:  # along my side to past the end of the line
         beyond = -me.lane_end * end_along(me, L, H, ax, ay, me.lane_end)
-        going, sx, sy = past_end(me.lane_end, beyond, ax, ay)
+        going, sx, sy = past_end(me.lane_end, beyond, ax, ay, 2.0 * P.radius)
         if going:
             return sx, sy
         me.lane_end *= 2.0
     if me.lane_end != 0.0 or abs(lane) < P.lane - 1e-9:  # across into the lane, then along
-        if abs(off) >= END_ALIGN:
+        if abs(off) >= END_ALIGN * (2.0 * P.radius):
             return nx * off, ny * off
         me.lane_end = 0.0
-    w = max(0.0, min(1.0, 1.0 - abs(off) / 1.2))
+    w = max(0.0, min(1.0, 1.0 - abs(off) / (1.2 * (2.0 * P.radius))))
     return -ax * along * w + nx * off, -ay * along * w + ny * off
 
 
@@ -552,11 +553,11 @@ def corridor_lane(me, L, H, P, ax: float, ay: float, nx: float, ny: float, along
     if op == 0.0 or om == 0.0:
         return 0.0
     way = 1.0 if along < 0 else -1.0
-    mine = (1.0 if across > 0 else -1.0) if abs(across) >= 0.5 else way
+    mine = (1.0 if across > 0 else -1.0) if abs(across) >= 0.5 * (2.0 * P.radius) else way
     side = mine
     if mine != way and me.lane_not * mine > 0:
         side, me.lane_end = way, -way
-        trip = abs(end_along(me, L, H, ax, ay, -way)) + END_PAST
+        trip = abs(end_along(me, L, H, ax, ay, -way)) + END_PAST * (2.0 * P.radius)
         me.lane_rounds += math.ceil(2.0 * trip / P.speed)
     return side * (op if side > 0 else om) / P.lane
 
@@ -583,7 +584,8 @@ def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
     mx, my = turn(pm.min_x, pm.min_y, -th)
     across = -((px + mx) * nx + (py + my) * ny)
     end = me.band_end
-    if abs(along) < BAND_FAR or (abs(across) < 0.5 and abs(end) != 2.0):
+    body = 2.0 * P.radius
+    if abs(along) < BAND_FAR * body or (abs(across) < 0.5 * body and abs(end) != 2.0):
         band_reset(me)
         return gx, gy
     one, fp, fm = one_lane_a_side(P, nx, ny, across, walls)
@@ -606,7 +608,7 @@ def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
         else:
             ex, ey = turn(pm.max_x, pm.max_y, -th)
         beyond = -end * ((px + ex) * ax + (py + ey) * ay)
-        going, sx, sy = past_end(end, beyond, ax, ay)
+        going, sx, sy = past_end(end, beyond, ax, ay, body)
         if going:
             return sx, sy
         end = 2.0 * end
@@ -615,14 +617,14 @@ def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
         side = -end / 2.0
         lane = narrow_lane(P, fp) if side > 0 else -narrow_lane(P, fm)
         off = lane - across
-        if lane != 0.0 and abs(off) >= END_ALIGN:
+        if lane != 0.0 and abs(off) >= END_ALIGN * body:
             return nx * off, ny * off
         band_reset(me)
     lane = narrow_lane(P, fp) if across > 0 else -narrow_lane(P, fm)
     if lane == 0.0:
         return gx, gy
     off = lane - across
-    if abs(off) >= END_ALIGN:
+    if abs(off) >= END_ALIGN * body:
         return nx * off, ny * off
     return ax * along + nx * off, ay * along + ny * off
 
@@ -643,11 +645,12 @@ def one_lane_a_side(P, nx: float, ny: float, across: float, walls):
 
 
 @njit(cache=True)
-def past_end(end: float, beyond: float, ax: float, ay: float):
-    """``_past_end``: (still going, the step toward ``END_PAST`` beyond the end)."""
-    if beyond >= END_PAST:
+def past_end(end: float, beyond: float, ax: float, ay: float, body: float):
+    """``_past_end``: (still going, the step toward ``END_PAST`` body lengths beyond the
+    end)."""
+    if beyond >= END_PAST * body:
         return False, 0.0, 0.0
-    k = END_PAST + 0.5 - beyond
+    k = (END_PAST + 0.5) * body - beyond
     return True, end * ax * k, end * ay * k
 
 
@@ -665,8 +668,9 @@ def end_along(me, L, H, ax: float, ay: float, end: float) -> float:
 def narrow_lane(P, free: float) -> float:
     """``_narrow_lane``: how far off the line a lane goes where the wall is ``free`` from
     it; 0: no lane."""
-    off = min(P.lane, free - P.radius - P.clearance - NARROW_SPARE)
-    return off if off >= 2.0 * P.radius + P.clearance + NARROW_SPARE / 4 else 0.0
+    spare = NARROW_SPARE * (2.0 * P.radius)
+    off = min(P.lane, free - P.radius - P.clearance - spare)
+    return off if off >= 2.0 * P.radius + P.clearance + spare / 4 else 0.0
 
 
 @njit(cache=True)

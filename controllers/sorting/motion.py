@@ -40,12 +40,12 @@ END_ALIGN = 0.1  # and how near its lane it comes before it goes along it
 BAND_FAR = 3.0  # a branch robot whose goal is this far along a narrow corridor's line goes by lane
 
 
-def _past_end(end: float, beyond: float, a: Vec) -> Vec | None:
-    """The step along the line (direction ``a``) toward ``END_PAST`` beyond its end ``end``
-    (-1 the min, +1 the max), for a robot ``beyond`` past it; None once that far."""
-    if beyond >= END_PAST:
+def _past_end(end: float, beyond: float, a: Vec, body: float) -> Vec | None:
+    """The step along the line (direction ``a``) toward ``END_PAST`` body lengths beyond its
+    end ``end`` (-1 the min, +1 the max), for a robot ``beyond`` past it; None once that far."""
+    if beyond >= END_PAST * body:
         return None
-    k = END_PAST + 0.5 - beyond
+    k = (END_PAST + 0.5) * body - beyond
     return (end * a[0] * k, end * a[1] * k)
 
 
@@ -353,7 +353,7 @@ class Motion:
             self._lane_best, self._lane_wait = d, 0
         else:
             self._lane_wait += 1
-        if self._lane_rounds == 0 and self._lane_wait >= self.opts.lane_patience and d > 1.0:
+        if self._lane_rounds == 0 and self._lane_wait >= self.opts.lane_patience and d > self._body:
             # a lane that brought me no nearer had a robot in it coming the other way, or
             # was the wrong side of one: two robots on one side of the line, going
             # opposite ways, met head on in the same lane time after time
@@ -379,7 +379,7 @@ class Motion:
         if self._lane_side == 0.0:
             plus, minus = self._walled((nx, ny), across, rd)
             mine = 1.0 if across > 0 else -1.0
-            if plus != minus and abs(across) >= 0.5 and (plus if mine > 0 else minus):
+            if plus != minus and abs(across) >= 0.5 * self._body and (plus if mine > 0 else minus):
                 # off the line on the walled side: the free side is across the line, and
                 # no robot can cross it (a corridor 5 wide: narrow-20-w5 seed 6)
                 self._lane_side = mine
@@ -394,21 +394,21 @@ class Motion:
                         self._lane_side *= 2.0
             elif self._lane_not != 0.0:
                 self._lane_side = -self._lane_not
-            elif abs(across) < 0.5:
+            elif abs(across) < 0.5 * self._body:
                 # on the line: keep to one side by the way I go (toward the max: +), so
                 # that two robots passing each other do not meet head on in one lane
                 self._lane_side = 1.0 if along < 0 else -1.0
             else:
                 self._lane_side = 1.0 if across > 0 else -1.0
         lane = self._lane_side * self.opts.lane
-        if abs(along) < 0.3:  # beside my slot: merge in
+        if abs(along) < 0.3 * self._body:  # beside my slot: merge in
             self._lane_rounds, self._lane_end = 0, 0.0
             self._lane_best, self._lane_wait = d, 0
             return goal
         off = lane - across
         if abs(self._lane_end) == 1.0:  # along my side to past the end of the line
             beyond = -self._lane_end * self._end_along((ax, ay), self._lane_end)
-            step = _past_end(self._lane_end, beyond, (ax, ay))
+            step = _past_end(self._lane_end, beyond, (ax, ay), self._body)
             if step is not None:
                 return step
             self._lane_end *= 2.0
@@ -416,12 +416,12 @@ class Motion:
             # then straight across into the lane, and only then along it: a lane nearer
             # the line than usual has a wall near, too near for follow-the-gap to enter
             # the lane slantwise (the gap's far borders close it)
-            if abs(off) >= END_ALIGN:
+            if abs(off) >= END_ALIGN * self._body:
                 return (nx * off, ny * off)
             self._lane_end = 0.0
         # out into the lane first, blending into travel along it: the farther from the
         # lane, the less of the step goes along (no switching back and forth)
-        w = max(0.0, min(1.0, 1.0 - abs(off) / 1.2))
+        w = max(0.0, min(1.0, 1.0 - abs(off) / (1.2 * self._body)))
         return (-ax * along * w + nx * off, -ay * along * w + ny * off)
 
     def _corridor_lane(self, a: Vec, n: Vec, along: float, across: float, rd: Readings) -> float:
@@ -443,11 +443,11 @@ class Motion:
         if op == 0.0 or om == 0.0:
             return 0.0
         way = 1.0 if along < 0 else -1.0
-        mine = (1.0 if across > 0 else -1.0) if abs(across) >= 0.5 else way
+        mine = (1.0 if across > 0 else -1.0) if abs(across) >= 0.5 * self._body else way
         side = mine
         if mine != way and self._lane_not * mine > 0:
             side, self._lane_end = way, -way
-            trip = abs(self._end_along(a, -way)) + END_PAST
+            trip = abs(self._end_along(a, -way)) + END_PAST * self._body
             self._lane_rounds += math.ceil(2.0 * trip / self.hw.speed)
         return side * (op if side > 0 else om) / self.opts.lane
 
@@ -479,7 +479,8 @@ class Motion:
         mx, my = turn(pm.to_min, -th)  # the min from my parent, then from me
         across = -((pp[0] + mx) * nx + (pp[1] + my) * ny)
         end = self._band_end
-        if abs(along) < BAND_FAR or (abs(across) < 0.5 and abs(end) != 2.0):
+        body = self._body
+        if abs(along) < BAND_FAR * body or (abs(across) < 0.5 * body and abs(end) != 2.0):
             self._band_reset()
             return goal
         room = self._one_lane_a_side((nx, ny), across, rd)
@@ -501,7 +502,7 @@ class Motion:
         if abs(end) == 1.0:
             ex, ey = turn(pm.to_min if end < 0 else pm.to_max, -th)
             beyond = -end * ((pp[0] + ex) * ax + (pp[1] + ey) * ay)
-            step = _past_end(end, beyond, (ax, ay))
+            step = _past_end(end, beyond, (ax, ay), self._body)
             if step is not None:
                 return step
             end = self._band_end = 2.0 * end
@@ -509,14 +510,14 @@ class Motion:
             side = -end / 2.0
             lane = self._narrow_lane(fp) if side > 0 else -self._narrow_lane(fm)
             off = lane - across
-            if lane != 0.0 and abs(off) >= END_ALIGN:
+            if lane != 0.0 and abs(off) >= END_ALIGN * body:
                 return (nx * off, ny * off)
             self._band_reset()
         lane = self._narrow_lane(fp) if across > 0 else -self._narrow_lane(fm)
         if lane == 0.0:
             return goal
         off = lane - across
-        if abs(off) >= END_ALIGN:
+        if abs(off) >= END_ALIGN * body:
             return (nx * off, ny * off)
         return (ax * along + nx * off, ay * along + ny * off)
 
@@ -545,8 +546,9 @@ class Motion:
         usual lane where there is room, nearer where there is not, down to a disc that
         passes the line's discs with room to spare; 0: no lane."""
         r, c = self.hw.radius, self.p.avoidance.clearance
-        off = min(self.opts.lane, free - r - c - NARROW_SPARE)
-        return off if off >= 2.0 * r + c + NARROW_SPARE / 4 else 0.0
+        spare = NARROW_SPARE * self._body
+        off = min(self.opts.lane, free - r - c - spare)
+        return off if off >= 2.0 * r + c + spare / 4 else 0.0
 
     def _side_room(self, n: Vec, across: float, rd: Readings) -> tuple[float, float]:
         """How far the nearest sensed boundary is from the line on its + and - sides."""
@@ -675,10 +677,17 @@ class Motion:
         px, py = turn(slot_at(self.opts.shape, r, n, spacing), self.heading)
         return (self.to_min[0] + px, self.to_min[1] + py)
 
+    @property
+    def _body(self) -> float:
+        """My body length, the unit of the lanes' lengths: they were measured on discs of
+        radius 0.5, and the same lengths on a disc of radius 1 left no lane at all."""
+        return 2.0 * self.hw.radius
+
     def _lane_room(self, lanes: float = 1.0) -> float:
         """How far off a wall must be for ``lanes`` lanes beside the line: the lanes, a
-        disc and its clearance, and 0.3 to spare."""
-        return lanes * self.opts.lane + self.hw.radius + self.p.avoidance.clearance + 0.3
+        disc and its clearance, and 0.3 body lengths to spare."""
+        spare = 0.3 * self._body
+        return lanes * self.opts.lane + self.hw.radius + self.p.avoidance.clearance + spare
 
     def _walled(self, n: Vec, across: float, rd: Readings, lanes: float = 1.0) -> tuple[bool, bool]:
         """Whether a sensed boundary leaves no room for a lane (``lanes`` lanes out) on the
