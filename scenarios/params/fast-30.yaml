@@ -1,0 +1,11 @@
+# A robot or run parameter the rules were not tuned on, made on 6c0e361 and run before the
+# body lengths (see "Other parameters" in the README).
+# 30 robots of speed 2
+name: fast-30
+seed: 0
+world:
+  size: [100, 100]
+robots: {count: 30, speed: 2.0}
+avoidance: {method: fgm}
+stop: {until: line, max_rounds: 4000}
+physics: {substeps: 8}
