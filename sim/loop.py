@@ -297,7 +297,8 @@ class Simulation:
 
     def _check_fit(self) -> None:
         """After robots come or go, the line between the new min and max may no longer
-        have room for every disc (SPEC §4.3): say so instead of silently jamming."""
+        have room for every disc, or may run through an obstacle (SPEC §4.3), as placement
+        checks at the start: say so instead of silently jamming."""
         keys = self.keys()
         if len(keys) < 2 or self.shape is not None:
             return
@@ -312,6 +313,14 @@ class Simulation:
             self.warnings.append(
                 f"round {self.round}: min-max distance {d:.1f} is below {need:.1f}: "
                 f"the {len(keys)} robots cannot fit on one line"
+            )
+        values = np.array([keys[i][0] for i in by_key])
+        at = np.array([pos[i] for i in by_key])
+        if line_blocked(values, np.array(by_key), at, self.scenario):
+            self.feasible = False
+            self.warnings.append(
+                f"round {self.round}: the new min-max segment crosses an obstacle: part "
+                "of the line cannot be reached"
             )
 
     def _warn_if_split(self, what: str) -> None:

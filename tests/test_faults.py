@@ -127,6 +127,29 @@ def test_an_event_that_leaves_no_room_for_the_line_is_reported():
     assert any("cannot fit on one line" in w for w in sim.warnings)
 
 
+def test_a_lost_min_whose_new_line_crosses_a_wall_is_reported():
+    from sim.loop import Simulation
+
+    # min and max below a wall, the next smallest above it: once the min is gone, the
+    # segment from the new min to the max runs through the wall, and no rule can put a
+    # robot on the part of it inside
+    spots = [(20, 40), (80, 40), (30, 62), (40, 40), (50, 40), (60, 40), (30, 40), (70, 40)]
+    values = [0.0, 10.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]
+    robots = [
+        {"id": i, "value": v, "position": list(p)}
+        for i, (v, p) in enumerate(zip(values, spots, strict=True))
+    ]
+    wall = {"polygon": [[10, 48], [90, 48], [90, 52], [10, 52]]}
+    events = [{"round": 3, "remove_rank": [0]}]
+    s = sc.from_dict({"robots": {"list": robots}, "obstacles": [wall], "events": events})
+    sim = Simulation(s)
+    assert sim.feasible
+    while sim.round < 4:
+        sim.step()
+    assert not sim.feasible
+    assert any("crosses an obstacle" in w for w in sim.warnings)
+
+
 @pytest.mark.parametrize("bus", [{"bus.drop": 0.3}, {"bus.delay": 2}])
 @pytest.mark.parametrize("name", EVENT_FILES)
 def test_recovery_survives_an_unreliable_bus(name, bus):
