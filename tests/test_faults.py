@@ -112,24 +112,28 @@ def test_a_robot_added_out_of_range_is_reported():
     assert any("adding [9] splits the communication graph" in w for w in sim.warnings)
 
 
-def test_an_event_that_leaves_no_room_for_the_line_is_reported():
+def _infeasible_after_event(s: sc.Scenario, says: str) -> None:
+    """Feasible at the start, and no longer once the event of round 3 has happened, with
+    a warning that says why."""
     from sim.loop import Simulation
 
-    # a new minimum right beside the maximum: 6 discs cannot fit between them
-    robots = [{"id": i, "value": float(i), "position": [10.0 + 5 * i, 10.0]} for i in range(5)]
-    add = [{"id": 9, "value": -1.0, "beside_rank": -1}]
-    s = sc.from_dict({"robots": {"list": robots}, "events": [{"round": 3, "add": add}]})
     sim = Simulation(s)
     assert sim.feasible
     while sim.round < 4:
         sim.step()
     assert not sim.feasible
-    assert any("cannot fit on one line" in w for w in sim.warnings)
+    assert any(says in w for w in sim.warnings)
+
+
+def test_an_event_that_leaves_no_room_for_the_line_is_reported():
+    # a new minimum right beside the maximum: 6 discs cannot fit between them
+    robots = [{"id": i, "value": float(i), "position": [10.0 + 5 * i, 10.0]} for i in range(5)]
+    add = [{"id": 9, "value": -1.0, "beside_rank": -1}]
+    s = sc.from_dict({"robots": {"list": robots}, "events": [{"round": 3, "add": add}]})
+    _infeasible_after_event(s, "cannot fit on one line")
 
 
 def test_a_lost_min_whose_new_line_crosses_a_wall_is_reported():
-    from sim.loop import Simulation
-
     # min and max below a wall, the next smallest above it: once the min is gone, the
     # segment from the new min to the max runs through the wall, and no rule can put a
     # robot on the part of it inside
@@ -142,12 +146,7 @@ def test_a_lost_min_whose_new_line_crosses_a_wall_is_reported():
     wall = {"polygon": [[10, 48], [90, 48], [90, 52], [10, 52]]}
     events = [{"round": 3, "remove_rank": [0]}]
     s = sc.from_dict({"robots": {"list": robots}, "obstacles": [wall], "events": events})
-    sim = Simulation(s)
-    assert sim.feasible
-    while sim.round < 4:
-        sim.step()
-    assert not sim.feasible
-    assert any("crosses an obstacle" in w for w in sim.warnings)
+    _infeasible_after_event(s, "crosses an obstacle")
 
 
 @pytest.mark.parametrize("bus", [{"bus.drop": 0.3}, {"bus.delay": 2}])
