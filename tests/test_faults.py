@@ -215,3 +215,17 @@ def test_a_max_making_room_in_a_corridor_keeps_off_its_walls():
     assert 1.5 < y0 < 2.0  # the wall is within a lane's room at the start
     assert min(hi[1], s.world.size[1] - hi[1]) >= 2.4
     assert r["contacts"] == {"robot_robot": 0, "robot_obstacle": 0}
+
+
+@pytest.mark.parametrize("name", ["lossy-50-drop-0.5", "delay-45-d3"])
+def test_a_slow_election_on_a_bad_bus_is_not_taken_for_a_lost_min(name):
+    """The election's heartbeat (``election._root_gone``) must not fire while the min
+    lives: half of all messages lost, or every one three rounds late, and still one
+    election, the first, in which every robot goes."""
+    from sim.loop import Simulation
+
+    sim = Simulation(sc.load(f"scenarios/checks-6/{name}.yaml"), engine="objects")
+    for _ in range(150):
+        sim.step()
+    brains = [r.brain for r in sim.robots.values()]
+    assert all(b.epoch == 0 and b.go for b in brains)
