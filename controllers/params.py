@@ -62,7 +62,7 @@ class SortingParams:
     def for_body(self, radius: float) -> SortingParams:
         """The rule's lengths for a robot of ``radius``: they were measured on robots of
         radius 0.5 (a body length of 1), and a lane 1.6 off the line is no lane for a disc
-        of radius 1, whose neighbours on the line fill 2.1 of it (``BODY_LENGTHS``)."""
+        of radius 1, which must keep 2.15 off the line to pass its discs (``BODY_LENGTHS``)."""
         body = 2.0 * radius
         return replace(self, **{f: getattr(self, f) * body for f in BODY_LENGTHS})
 

@@ -390,9 +390,15 @@ def slot_goal(me, P):
 
 
 @njit(cache=True)
+def body_length(P) -> float:
+    """``Motion._body``: my diameter, the unit of the lanes' lengths."""
+    return 2.0 * P.radius
+
+
+@njit(cache=True)
 def lane_room(P, lanes: float) -> float:
     """``_lane_room``: how far off a wall must be for ``lanes`` lanes beside the line."""
-    return lanes * P.lane + P.radius + P.clearance + 0.3 * (2.0 * P.radius)
+    return lanes * P.lane + P.radius + P.clearance + 0.3 * body_length(P)
 
 
 @njit(cache=True)
@@ -479,11 +485,12 @@ def by_lane(me, L, H, P, gx: float, gy: float, walls):
     """``_by_lane``: the way to my slot, through a lane beside the line (or the shape) when
     the straight way makes no progress."""
     d = hypot(gx, gy)
+    body = body_length(P)
     if d < me.lane_best - P.lane_progress:
         me.lane_best, me.lane_wait = d, 0
     else:
         me.lane_wait += 1
-    if me.lane_rounds == 0 and me.lane_wait >= P.lane_patience and d > 2.0 * P.radius:
+    if me.lane_rounds == 0 and me.lane_wait >= P.lane_patience and d > body:
         failed = d > me.lane_from - P.lane_progress
         me.lane_not = me.lane_side if failed else 0.0
         me.lane_from = d
@@ -506,8 +513,7 @@ def by_lane(me, L, H, P, gx: float, gy: float, walls):
     if me.lane_side == 0.0:
         plus, minus = walled(nx, ny, across, walls, P, 1.0)
         mine = 1.0 if across > 0 else -1.0
-        walled_off = abs(across) >= 0.5 * (2.0 * P.radius)
-        if plus != minus and walled_off and (plus if mine > 0 else minus):
+        if plus != minus and abs(across) >= 0.5 * body and (plus if mine > 0 else minus):
             me.lane_side = mine  # off the line on the walled side: no way across it
         elif plus != minus:  # a lane against a wall would be no lane at all
             me.lane_side = -1.0 if plus else 1.0
@@ -518,27 +524,27 @@ def by_lane(me, L, H, P, gx: float, gy: float, walls):
                     me.lane_side *= 2.0
         elif me.lane_not != 0.0:
             me.lane_side = -me.lane_not
-        elif abs(across) < 0.5 * (2.0 * P.radius):
+        elif abs(across) < 0.5 * body:
             me.lane_side = 1.0 if along < 0 else -1.0
         else:
             me.lane_side = 1.0 if across > 0 else -1.0
     lane = me.lane_side * P.lane
-    if abs(along) < 0.3 * (2.0 * P.radius):
+    if abs(along) < 0.3 * body:
         me.lane_rounds, me.lane_end = 0, 0.0
         me.lane_best, me.lane_wait = d, 0
         return gx, gy
     off = lane - across
     if abs(me.lane_end) == 1.0:  # along my side to past the end of the line
         beyond = -me.lane_end * end_along(me, L, H, ax, ay, me.lane_end)
-        going, sx, sy = past_end(me.lane_end, beyond, ax, ay, 2.0 * P.radius)
+        going, sx, sy = past_end(me.lane_end, beyond, ax, ay, body)
         if going:
             return sx, sy
         me.lane_end *= 2.0
     if me.lane_end != 0.0 or abs(lane) < P.lane - 1e-9:  # across into the lane, then along
-        if abs(off) >= END_ALIGN * (2.0 * P.radius):
+        if abs(off) >= END_ALIGN * body:
             return nx * off, ny * off
         me.lane_end = 0.0
-    w = max(0.0, min(1.0, 1.0 - abs(off) / (1.2 * (2.0 * P.radius))))
+    w = max(0.0, min(1.0, 1.0 - abs(off) / (1.2 * body)))
     return -ax * along * w + nx * off, -ay * along * w + ny * off
 
 
@@ -553,11 +559,12 @@ def corridor_lane(me, L, H, P, ax: float, ay: float, nx: float, ny: float, along
     if op == 0.0 or om == 0.0:
         return 0.0
     way = 1.0 if along < 0 else -1.0
-    mine = (1.0 if across > 0 else -1.0) if abs(across) >= 0.5 * (2.0 * P.radius) else way
+    body = body_length(P)
+    mine = (1.0 if across > 0 else -1.0) if abs(across) >= 0.5 * body else way
     side = mine
     if mine != way and me.lane_not * mine > 0:
         side, me.lane_end = way, -way
-        trip = abs(end_along(me, L, H, ax, ay, -way)) + END_PAST * (2.0 * P.radius)
+        trip = abs(end_along(me, L, H, ax, ay, -way)) + END_PAST * body
         me.lane_rounds += math.ceil(2.0 * trip / P.speed)
     return side * (op if side > 0 else om) / P.lane
 
@@ -584,7 +591,7 @@ def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
     mx, my = turn(pm.min_x, pm.min_y, -th)
     across = -((px + mx) * nx + (py + my) * ny)
     end = me.band_end
-    body = 2.0 * P.radius
+    body = body_length(P)
     if abs(along) < BAND_FAR * body or (abs(across) < 0.5 * body and abs(end) != 2.0):
         band_reset(me)
         return gx, gy
@@ -668,7 +675,7 @@ def end_along(me, L, H, ax: float, ay: float, end: float) -> float:
 def narrow_lane(P, free: float) -> float:
     """``_narrow_lane``: how far off the line a lane goes where the wall is ``free`` from
     it; 0: no lane."""
-    spare = NARROW_SPARE * (2.0 * P.radius)
+    spare = NARROW_SPARE * body_length(P)
     off = min(P.lane, free - P.radius - P.clearance - spare)
     return off if off >= 2.0 * P.radius + P.clearance + spare / 4 else 0.0
 

@@ -502,7 +502,7 @@ class Motion:
         if abs(end) == 1.0:
             ex, ey = turn(pm.to_min if end < 0 else pm.to_max, -th)
             beyond = -end * ((pp[0] + ex) * ax + (pp[1] + ey) * ay)
-            step = _past_end(end, beyond, (ax, ay), self._body)
+            step = _past_end(end, beyond, (ax, ay), body)
             if step is not None:
                 return step
             end = self._band_end = 2.0 * end
