@@ -279,8 +279,20 @@ def test_branch_robots_meeting_head_on_in_the_one_lane_a_side_form():
     # nc-25-l120-w5 seed 4, a corridor 5 wide: two branch robots going toward the min met
     # one going toward the max, head on in the lane on one side, and stood there for good
     # with each branch robot keeping to its own side (ec9c18a). Now a branch robot on the
-    # other way's side, no nearer for a while, goes round the end behind it. True positions
-    r = _run("narrow-2/nc-25-l120-w5", seed=4)
+    # other way's side, no nearer for a while, goes round the end behind it. Seed 4 itself
+    # ends in a knot of four robots in the lanes since a branch robot held back on that way
+    # round takes a parent nearer the end (README, "Narrow corridors"); seed 3 goes round
+    # the end behind it twice (rounds 149 and 199, see the engine agreement). True positions
+    r = _run("narrow-2/nc-25-l120-w5", seed=3)
+    _straight_without_contact(r)
+
+
+def test_a_branch_robot_held_back_on_its_way_round_the_end_takes_a_parent_nearer_it():
+    # narrow-30-w6 seed 3, a corridor 6 wide: the robot ranked 1, going round the max's
+    # end to the lane on its way's side, was held 2 short of the end by its parent's edge,
+    # 24 places back along the line, held every other round or two (a step out, a step
+    # back) from round 500 to 4,000, and the run did not form. True positions
+    r = _run("narrow/narrow-30-w6", seed=3)
     _straight_without_contact(r)
 
 

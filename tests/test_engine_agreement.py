@@ -153,6 +153,9 @@ def test_slots_rule_with_faults_options_and_walls_agrees(path, rounds):
         ("scenarios/narrow/narrow-30-w6.yaml", 0, 340),
         # branch robots on the other way's side go round the end (rounds 149 and 199)
         ("scenarios/narrow-2/nc-25-l120-w5.yaml", 3, 300),
+        # the robot ranked 1, held back by its parent's edge on its way round the max's
+        # end, takes a path robot nearer that end (from round 186 on)
+        ("scenarios/narrow/narrow-30-w6.yaml", 3, 300),
     ],
 )
 def test_narrow_corridors_agree(path, seed, rounds):

@@ -201,6 +201,7 @@ STATE = np.dtype(
         ("band_end", np.float64),  # as a branch robot: the end I go round (2x: crossing)
         ("band_best", np.float64),
         ("band_wait", np.int32),
+        ("band_held", np.int32),  # rounds my parent's edge held me back on that way round
         ("off_path", np.int32),
         # tugs: who held me back last round, whom I follow
         ("nheld", np.int32),

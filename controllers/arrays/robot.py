@@ -329,6 +329,10 @@ def _pin(me, L, H, ht, S, P) -> None:
     if me.at_slot >= LEAVE_AFTER:
         me.detour, me.at_slot = 0, 0
     me.rehang = me.rehang + 1 if me.detour > 0 and holds else 0
+    if me.band_end == 0.0 or me.on_path:
+        me.band_held = 0
+    elif holds:
+        me.band_held += 1
     if me.has_to and me.leaving == 0:
         near = hypot(me.to_x, me.to_y) < DETOUR_DONE
         if me.detour == 0 or near or me.rehang >= LEAVE_AFTER:

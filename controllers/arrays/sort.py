@@ -17,7 +17,7 @@ import numpy as np
 from numba import njit
 
 from controllers.arrays.pymath import hypot
-from controllers.arrays.shapes import across, closed, wrap
+from controllers.arrays.shapes import across, closed, turn, wrap
 from controllers.sorting.detour import (
     DETOUR_DONE,
     DETOUR_ROUNDS,
@@ -683,6 +683,11 @@ def reattach(me, L, H, ht, S, P, mep: int) -> int:
     # a rope too short to get my child round a wall: a parent nearer the child
     jc = seen_at(me, S, me.rope_child) if me.roped >= ROPE_AFTER else -1
     roped = jc >= 0 and jp >= 0 and not tied
+    banded = False  # held on my way round the end of the line: a parent nearer that end
+    bx, by = 0.0, 0.0
+    if not roped and jp >= 0 and me.band_held >= ROPE_AFTER and not me.on_path:
+        banded, bx, by = band_end_at(me, L, H, S[jp].x, S[jp].y)
+        roped = banded
     tugged = False
     if anchored_max and not (leaving or tied):
         i = find(H, me.nheard, me.parent)
@@ -695,7 +700,7 @@ def reattach(me, L, H, ht, S, P, mep: int) -> int:
         return NONE
     cx, cy, short = 0.0, 0.0, 0.0
     if roped:
-        cx, cy = S[jc].x, S[jc].y
+        cx, cy = (bx, by) if banded else (S[jc].x, S[jc].y)
         short = hypot(S[jp].x - cx, S[jp].y - cy) - ROPE_GAIN
     elif leaving and me.has_to:  # out from behind a wall: nearest where I am going
         cx, cy = me.to_x, me.to_y
@@ -719,6 +724,23 @@ def reattach(me, L, H, ht, S, P, mep: int) -> int:
         if best_sn == NONE or d < best_d:
             best_d, best_sn = d, m.sn
     return best_sn
+
+
+@njit(cache=True)
+def band_end_at(me, L, H, px: float, py: float):
+    """``_band_end_at``: the end of the line I go round as a branch robot (own frame), as
+    my parent on the path knows it; False: none."""
+    i = find(H, me.nheard, me.parent)
+    if abs(me.band_end) != 1.0 or i < 0 or not me.has_theta:
+        return False, 0.0, 0.0
+    pm = L[H[i].at]
+    if not pm.on_path or not pm.has_min or not pm.has_max:
+        return False, 0.0, 0.0
+    if me.band_end < 0:
+        ex, ey = turn(pm.min_x, pm.min_y, -me.theta)
+    else:
+        ex, ey = turn(pm.max_x, pm.max_y, -me.theta)
+    return True, px + ex, py + ey
 
 
 @njit(cache=True)
@@ -1024,7 +1046,7 @@ def handshake(me, L, H, ht, S, P, mep: int, draws) -> None:
                 rehung = me.req_op == REATTACH and me.detour > 0  # on my way still
                 way = SHUT_ROUNDS if me.has_to else DETOUR_ROUNDS
                 me.detour = way if gone else me.detour if rehung else 0
-                me.leaving = 0
+                me.leaving = me.band_held = 0
             me.sight = P.line_of_sight
             me.quiet_until = me.round + 2
         elif me.round - me.req_since > P.handshake_timeout:

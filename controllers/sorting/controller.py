@@ -113,6 +113,7 @@ class SortingController(Election, Trees, Operations, Recovery, Motion, Detour):
         self._end_trip = False  # off the path for that way round (``detour.py``)
         self._band_end = 0.0  # as a branch robot: the end I go round (2x: crossing over)
         self._band_best, self._band_wait = math.inf, 0
+        self._band_held = 0  # rounds my parent's edge held me back on that way round
         self._off_path = 0  # rounds in a row off the main path
         self._accepted_at = -100  # round I last accepted a request
         self.held_by: tuple[int, ...] = ()  # the tree neighbours whose edge cut my step (tug)

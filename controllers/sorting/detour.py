@@ -32,7 +32,11 @@ robots ranked 21 and 26, their slots 27 and 34 along the line from the min, for 
 rounds). Held so, no nearer its slot for ``FOLD_AFTER`` rounds, with its path neighbours
 within reach of each other, it leaves the path as a fold does. On its detour it goes by
 the lanes as before (``_end_trip``), hanging from whoever is near; the line's direction it
-takes from its parent on the path (``motion._ends``).
+takes from its parent on the path (``motion._ends``). A branch robot goes round the end
+too, to the lane on its way's side (``motion._banded``), hanging from its parent all the
+way; held back by that edge for ``ROPE_AFTER`` rounds, not only in a row, it takes the
+path robot in reach nearest that end, if that one is ``ROPE_GAIN`` nearer it than its
+parent, as the rope above is anchored farther along (``operations._reattach``).
 
 A branch robot can be shut in too: placed inside a U, it hangs from a parent outside,
 through the wall, and following the wall toward the opening it is held by their edge at
@@ -119,6 +123,14 @@ class Detour:
         if self._at_slot >= LEAVE_AFTER:
             self.detour, self._at_slot = 0, 0
         self._rehang = self._rehang + 1 if self.detour > 0 and self.parent in self.held_by else 0
+        # held back by my parent's edge on my way round the end of the line as a branch
+        # robot (``motion._banded``): counted over the rounds I hang from it, not only in
+        # a row, since held I step out and am pulled back every other round or so; a new
+        # parent starts the count again
+        if self._band_end == 0.0 or self.on_path:
+            self._band_held = 0
+        elif self.parent in self.held_by:
+            self._band_held += 1
         if self._detour_to is not None and self.leaving == 0:
             near = math.hypot(*self._detour_to) < DETOUR_DONE
             if self.detour == 0 or near or self._rehang >= LEAVE_AFTER:

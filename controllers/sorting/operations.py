@@ -23,6 +23,7 @@ from controllers.messages import (
 )
 from controllers.readings import Readings, Vec
 from controllers.shapes import closed
+from controllers.slots import turn
 from controllers.sorting.detour import (
     DETOUR_ROUNDS,
     FOLD_AFTER,
@@ -81,7 +82,7 @@ class Operations:
                     rehung = req.op == REATTACH and self.detour > 0  # on my way still
                     way = SHUT_ROUNDS if self._detour_to is not None else DETOUR_ROUNDS
                     self.detour = way if leaving else self.detour if rehung else 0
-                    self.leaving = 0
+                    self.leaving = self._band_held = 0
                 self._sight = self.opts.line_of_sight
                 self.quiet_until = self.round + 2
             elif self.round - req.since > self.opts.handshake_timeout:
@@ -451,6 +452,14 @@ class Operations:
         # below me cannot be on the path, so no cycle can close
         child = rd.neighbours.get(self._rope_child) if self._roped >= ROPE_AFTER else None
         roped = child is not None and pp is not None and not across
+        if not roped and pp is not None and self._band_held >= ROPE_AFTER and not self.on_path:
+            # the same on my way round the end of the line in a narrow corridor
+            # (``motion._banded``): the rope to my parent is too short to get me round, and
+            # I take the path robot in reach nearest that end (narrow-30-w6 seed 3: the
+            # robot ranked 1, its parent 24 along the line, held 2 short of the max's end
+            # from round 500 to 4,000)
+            child = self._band_end_at(pp)
+            roped = child is not None
         if not (leaving or across or roped or (anchored_max and self.parent in self._tuggers)):
             return None
         if self.round - self._accepted_at <= self.opts.jump_lock:
@@ -480,6 +489,19 @@ class Operations:
             if best is None or d < best[0]:
                 best = (d, sn)
         return best[1] if best is not None else None
+
+    def _band_end_at(self, pp: Vec) -> Vec | None:
+        """The end of the line I go round as a branch robot (own frame), as my parent on
+        the path knows it; None: I go round none, or my parent does not know."""
+        got = self.heard.get(self.parent)
+        pm = got[0] if got is not None else None
+        th = self.theta
+        if abs(self._band_end) != 1.0 or pm is None or not pm.on_path or th is None:
+            return None
+        if pm.to_min is None or pm.to_max is None:
+            return None
+        ex, ey = turn(pm.to_min if self._band_end < 0 else pm.to_max, -th)
+        return pp[0] + ex, pp[1] + ey
 
     def _leaf(self) -> bool:
         """Nobody below me: no child of mine, and no message I hold names me as parent
