@@ -27,7 +27,16 @@ from controllers.arrays.shapes import (
     turn,
     wrap,
 )
-from controllers.arrays.sort import NONE, find, fresh, is_tugger, key_lt, my_root, seen_at
+from controllers.arrays.sort import (
+    NONE,
+    end_point,
+    find,
+    fresh,
+    is_tugger,
+    key_lt,
+    my_root,
+    seen_at,
+)
 from controllers.sorting.detour import DETOUR_DONE, FOLD_AFTER
 from controllers.sorting.motion import (
     ANCHOR_NEAR,
@@ -610,11 +619,8 @@ def banded(me, L, H, P, gx: float, gy: float, px: float, py: float, walls):
         end = -way  # head on, on the other way's side: round the end behind me
         me.band_end = end
     if abs(end) == 1.0:
-        if end < 0:
-            ex, ey = turn(pm.min_x, pm.min_y, -th)
-        else:
-            ex, ey = turn(pm.max_x, pm.max_y, -th)
-        beyond = -end * ((px + ex) * ax + (py + ey) * ay)
+        qx, qy = end_point(pm, end, th, px, py)
+        beyond = -end * (qx * ax + qy * ay)
         going, sx, sy = past_end(end, beyond, ax, ay, body)
         if going:
             return sx, sy

@@ -683,11 +683,10 @@ def reattach(me, L, H, ht, S, P, mep: int) -> int:
     # a rope too short to get my child round a wall: a parent nearer the child
     jc = seen_at(me, S, me.rope_child) if me.roped >= ROPE_AFTER else -1
     roped = jc >= 0 and jp >= 0 and not tied
-    banded = False  # held on my way round the end of the line: a parent nearer that end
-    bx, by = 0.0, 0.0
+    rx, ry = (S[jc].x, S[jc].y) if roped else (0.0, 0.0)
     if not roped and jp >= 0 and me.band_held >= ROPE_AFTER and not me.on_path:
-        banded, bx, by = band_end_at(me, L, H, S[jp].x, S[jp].y)
-        roped = banded
+        # held on my way round the end of the line: a parent nearer that end
+        roped, rx, ry = band_end_at(me, L, H, S[jp].x, S[jp].y)
     tugged = False
     if anchored_max and not (leaving or tied):
         i = find(H, me.nheard, me.parent)
@@ -700,7 +699,7 @@ def reattach(me, L, H, ht, S, P, mep: int) -> int:
         return NONE
     cx, cy, short = 0.0, 0.0, 0.0
     if roped:
-        cx, cy = (bx, by) if banded else (S[jc].x, S[jc].y)
+        cx, cy = rx, ry
         short = hypot(S[jp].x - cx, S[jp].y - cy) - ROPE_GAIN
     elif leaving and me.has_to:  # out from behind a wall: nearest where I am going
         cx, cy = me.to_x, me.to_y
@@ -736,11 +735,19 @@ def band_end_at(me, L, H, px: float, py: float):
     pm = L[H[i].at]
     if not pm.on_path or not pm.has_min or not pm.has_max:
         return False, 0.0, 0.0
-    if me.band_end < 0:
-        ex, ey = turn(pm.min_x, pm.min_y, -me.theta)
+    x, y = end_point(pm, me.band_end, me.theta, px, py)
+    return True, x, y
+
+
+@njit(cache=True)
+def end_point(pm, end: float, th: float, px: float, py: float):
+    """``Motion._end_point``: the end ``end`` of the line (-1 the min, +1 the max) from me,
+    as the path robot ``pm``, at (``px``, ``py``), knows it."""
+    if end < 0:
+        ex, ey = turn(pm.min_x, pm.min_y, -th)
     else:
-        ex, ey = turn(pm.max_x, pm.max_y, -me.theta)
-    return True, px + ex, py + ey
+        ex, ey = turn(pm.max_x, pm.max_y, -th)
+    return px + ex, py + ey
 
 
 @njit(cache=True)

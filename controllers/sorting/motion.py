@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 
 from controllers.bug import BEHIND, ray_hits_wall, wall_point
-from controllers.messages import NONE
+from controllers.messages import NONE, Message
 from controllers.readings import Readings, Vec
 from controllers.shapes import centre, closed, outside, slot_at
 from controllers.slots import ZERO, beside_gap, slot, turn
@@ -500,8 +500,8 @@ class Motion:
             # way. Round the end of the line behind me, as a path robot goes
             end = self._band_end = -way
         if abs(end) == 1.0:
-            ex, ey = turn(pm.to_min if end < 0 else pm.to_max, -th)
-            beyond = -end * ((pp[0] + ex) * ax + (pp[1] + ey) * ay)
+            qx, qy = self._end_point(pm, end, pp)
+            beyond = -end * (qx * ax + qy * ay)
             step = _past_end(end, beyond, (ax, ay), body)
             if step is not None:
                 return step
@@ -676,6 +676,12 @@ class Motion:
         r = min(max(0.0, k * self._stretch), float(n - 1))
         px, py = turn(slot_at(self.opts.shape, r, n, spacing), self.heading)
         return (self.to_min[0] + px, self.to_min[1] + py)
+
+    def _end_point(self, pm: Message, end: float, pp: Vec) -> Vec:
+        """The end ``end`` of the line (-1 the min, +1 the max) from me, as the path robot
+        ``pm``, at ``pp``, knows it."""
+        ex, ey = turn(pm.to_min if end < 0 else pm.to_max, -self.theta)
+        return pp[0] + ex, pp[1] + ey
 
     @property
     def _body(self) -> float:

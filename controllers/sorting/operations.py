@@ -23,7 +23,6 @@ from controllers.messages import (
 )
 from controllers.readings import Readings, Vec
 from controllers.shapes import closed
-from controllers.slots import turn
 from controllers.sorting.detour import (
     DETOUR_ROUNDS,
     FOLD_AFTER,
@@ -495,13 +494,11 @@ class Operations:
         the path knows it; None: I go round none, or my parent does not know."""
         got = self.heard.get(self.parent)
         pm = got[0] if got is not None else None
-        th = self.theta
-        if abs(self._band_end) != 1.0 or pm is None or not pm.on_path or th is None:
+        if abs(self._band_end) != 1.0 or pm is None or not pm.on_path or self.theta is None:
             return None
         if pm.to_min is None or pm.to_max is None:
             return None
-        ex, ey = turn(pm.to_min if self._band_end < 0 else pm.to_max, -th)
-        return pp[0] + ex, pp[1] + ey
+        return self._end_point(pm, self._band_end, pp)
 
     def _leaf(self) -> bool:
         """Nobody below me: no child of mine, and no message I hold names me as parent
